@@ -1,0 +1,33 @@
+# The two entry points of the README, and the pieces they are made of.
+# Every target installs what it needs first (scripts/install-deps.sh is
+# idempotent and quick on a machine that has everything).
+BUILD ?= build
+JOBS ?= 2
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
+
+.PHONY: all deps configure build test demo fuzz clean
+
+all: build
+
+deps:
+	bash scripts/install-deps.sh
+
+configure: deps
+	cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+# Unit tests, the testsuite, the course-notes shaders and a short fuzz run.
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+demo: build
+	bash scripts/demo.sh $(BUILD)
+
+# A long fuzzing session of the front end (FUZZ_SECONDS, default 1800).
+fuzz: deps
+	bash scripts/fuzz.sh $(or $(FUZZ_SECONDS),1800)
+
+clean:
+	rm -rf $(BUILD) build-fuzz

@@ -1,0 +1,66 @@
+#include "compile.h"
+
+#include "lexer.h"
+#include "lower.h"
+#include "parser.h"
+#include "preprocess.h"
+#include "registry.h"
+#include "sema.h"
+
+#include <filesystem>
+#include <unistd.h>
+
+namespace sheen {
+
+namespace {
+
+PreprocessOptions preprocess_options(const CompileOptions& o) {
+    PreprocessOptions p;
+    p.include_dirs = o.include_dirs;
+    p.defines = o.defines;
+    p.undefines = o.undefines;
+    p.system_dirs = {shader_include_dir()};
+    return p;
+}
+
+std::optional<ShaderObject> compile_preprocessed(const std::string& name, const std::string& text, Diagnostics& diags) {
+    int file = diags.sources().find_or_load(name);
+    std::vector<Token> tokens = lex(text, file, diags);
+    TranslationUnit unit = parse(tokens, diags);
+    if (diags.too_many_errors()) return std::nullopt;
+    if (!analyze(unit, BuiltinRegistry::standard(), diags) || unit.shaders.empty()) return std::nullopt;
+    ShaderObject obj = lower(*unit.shaders[0], diags);
+    if (diags.error_count() > 0) return std::nullopt;
+    return obj;
+}
+
+}  // namespace
+
+std::string shader_include_dir() {
+    std::error_code ec;
+    std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "sheen" / "include";
+        if (std::filesystem::is_directory(installed, ec)) return installed.string();
+    }
+    return SHEEN_SHADER_INCLUDE_DIR;
+}
+
+std::optional<std::string> preprocess_only(const std::string& path, const CompileOptions& o, Diagnostics& diags) {
+    return preprocess_file(path, preprocess_options(o), diags);
+}
+
+std::optional<ShaderObject> compile_file(const std::string& path, const CompileOptions& o, Diagnostics& diags) {
+    std::optional<std::string> text = preprocess_file(path, preprocess_options(o), diags);
+    if (!text) return std::nullopt;
+    return compile_preprocessed(path, *text, diags);
+}
+
+std::optional<ShaderObject> compile_text(const std::string& name, const std::string& source, const CompileOptions& o,
+                                         Diagnostics& diags) {
+    std::optional<std::string> text = preprocess_text(name, source, preprocess_options(o), diags);
+    if (!text) return std::nullopt;
+    return compile_preprocessed(name, *text, diags);
+}
+
+}  // namespace sheen

@@ -1,0 +1,33 @@
+// The compiler as one call: preprocess, lex, parse, check, lower.
+#pragma once
+
+#include "diagnostics.h"
+#include "object.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sheen {
+
+struct CompileOptions {
+    std::vector<std::string> include_dirs;  // -I
+    std::vector<std::string> defines;       // -D NAME[=VALUE]
+    std::vector<std::string> undefines;     // -U NAME
+    int optimize = 1;                       // -O0, -O1, -O2 (no passes yet: see docs/architecture.md)
+};
+
+// Sheen's own shader include directory: next to the installed tools, or the
+// source tree's when running from a build.
+std::string shader_include_dir();
+
+// The preprocessed text of a file (slc -E), or nullopt after errors.
+std::optional<std::string> preprocess_only(const std::string& path, const CompileOptions&, Diagnostics&);
+
+// Compiles a file, or text held in memory; returns the shader, or nullopt
+// when errors were reported.
+std::optional<ShaderObject> compile_file(const std::string& path, const CompileOptions&, Diagnostics&);
+std::optional<ShaderObject> compile_text(const std::string& name, const std::string& text, const CompileOptions&,
+                                         Diagnostics&);
+
+}  // namespace sheen

@@ -1,0 +1,617 @@
+#include "lower.h"
+
+#include "bind_args.h"
+#include "globals.h"
+#include "registry.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+namespace sheen {
+
+namespace {
+
+constexpr int kNone = -1;
+
+class Lowering {
+public:
+    Lowering(const ShaderDecl& shader, Diagnostics& diags) : shader_(shader), diags_(diags) {}
+
+    ShaderObject run() {
+        obj_.kind = ShaderKind(int(shader_.type));
+        obj_.name = shader_.name;
+        frames_.push_back({});
+        for (auto& p : shader_.params) param(*p);
+        obj_.main_begin = int(obj_.code.size());
+        block(*shader_.body);
+        compute_needs();
+        return std::move(obj_);
+    }
+
+private:
+    const ShaderDecl& shader_;
+    Diagnostics& diags_;
+    ShaderObject obj_;
+    SourceLoc loc_;  // the statement or expression being lowered, for instruction lines
+
+    // Variables of the shader body and of each inlined call, innermost last.
+    struct Frame {
+        std::unordered_map<const VarDecl*, int> vars;
+        const FunctionDecl* function = nullptr;
+        int result = kNone;
+    };
+    std::vector<Frame> frames_;
+    std::unordered_map<const VarDecl*, int> globals_;
+    std::map<std::pair<std::string, std::vector<float>>, int> float_consts_;
+    std::map<std::string, int> string_consts_;
+    std::unordered_map<int, int> file_index_;
+    int temps_ = 0;
+
+    // ---- symbols -------------------------------------------------------------
+
+    int add_symbol(Symbol s) {
+        obj_.symbols.push_back(std::move(s));
+        return int(obj_.symbols.size()) - 1;
+    }
+
+    int temp(TypeDesc type, Storage storage) {
+        Symbol s;
+        s.name = fmt::format("$tmp{}", ++temps_);
+        s.type = type;
+        s.storage = storage;
+        s.kind = SymbolKind::Temp;
+        return add_symbol(std::move(s));
+    }
+
+    int const_floats(TypeDesc type, std::vector<float> values) {
+        auto key = std::make_pair(type.name(), values);
+        if (auto it = float_consts_.find(key); it != float_consts_.end()) return it->second;
+        Symbol s;
+        s.name = fmt::format("$const{}", float_consts_.size() + string_consts_.size() + 1);
+        s.type = type;
+        s.kind = SymbolKind::Const;
+        s.value.floats = std::move(values);
+        int id = add_symbol(std::move(s));
+        float_consts_.emplace(key, id);
+        return id;
+    }
+    int const_float(float f) { return const_floats(TypeDesc(BaseType::Float), {f}); }
+    int const_string(const std::string& text) {
+        if (auto it = string_consts_.find(text); it != string_consts_.end()) return it->second;
+        Symbol s;
+        s.name = fmt::format("$const{}", float_consts_.size() + string_consts_.size() + 1);
+        s.type = TypeDesc(BaseType::String);
+        s.kind = SymbolKind::Const;
+        s.value.strings = {text};
+        int id = add_symbol(std::move(s));
+        string_consts_.emplace(text, id);
+        return id;
+    }
+
+    Storage storage_of(int sym) const { return obj_.symbols[sym].storage; }
+    TypeDesc type_of(int sym) const { return obj_.symbols[sym].type; }
+    Storage join(std::initializer_list<int> syms) const {
+        for (int s : syms)
+            if (s != kNone && storage_of(s) == Storage::Varying) return Storage::Varying;
+        return Storage::Uniform;
+    }
+
+    int global(const VarDecl* g) {
+        if (auto it = globals_.find(g); it != globals_.end()) return it->second;
+        Symbol s;
+        s.name = g->name;
+        s.type = g->type;
+        s.storage = g->storage;
+        s.kind = SymbolKind::Global;
+        int id = add_symbol(std::move(s));
+        globals_.emplace(g, id);
+        return id;
+    }
+
+    // The symbol of a variable reference, seen from the innermost frame.
+    int variable(const VarDecl* v) {
+        if (v->extern_target) v = v->extern_target;
+        if (v->kind == VarKind::Global) return global(v);
+        for (size_t i = frames_.size(); i-- > 0;)
+            if (auto it = frames_[i].vars.find(v); it != frames_[i].vars.end()) return it->second;
+        diags_.error(loc_, fmt::format("internal error: no storage for '{}'", v->name));
+        return const_float(0);
+    }
+
+    int new_variable(const VarDecl& v, SymbolKind kind, Storage storage) {
+        Symbol s;
+        // Inlined functions may declare the same name again; keep names unique and readable.
+        s.name = frames_.size() > 1 ? fmt::format("{}@{}", v.name, obj_.symbols.size()) : v.name;
+        s.type = v.type;
+        s.storage = storage;
+        s.kind = kind;
+        s.output = v.output;
+        int id = add_symbol(std::move(s));
+        frames_.back().vars[&v] = id;
+        return id;
+    }
+
+    // ---- instructions ----------------------------------------------------------
+
+    int file_of(SourceLoc loc) {
+        if (auto it = file_index_.find(loc.file); it != file_index_.end()) return it->second;
+        obj_.source_files.push_back(diags_.sources().path(loc.file));
+        int id = int(obj_.source_files.size()) - 1;
+        file_index_.emplace(loc.file, id);
+        return id;
+    }
+
+    int emit(const std::string& op, std::vector<int> args, uint32_t written = 0) {
+        Instruction ins;
+        ins.op = op;
+        ins.args = std::move(args);
+        ins.written = written;
+        ins.file = loc_.file >= 0 ? file_of(loc_) : 0;
+        ins.line = loc_.line;
+        if (obj_.source_files.empty()) obj_.source_files.push_back("");
+        obj_.code.push_back(std::move(ins));
+        return int(obj_.code.size()) - 1;
+    }
+    int here() const { return int(obj_.code.size()); }
+
+    void assign(int dst, int src) {
+        if (dst == src) return;
+        emit("assign", {dst, src}, 1u);
+    }
+
+    // `src` as a value of `type` (floats promote; points, vectors and normals share values).
+    int convert(int src, TypeDesc type) {
+        TypeDesc from = type_of(src);
+        if (from == type || type.is_void()) return src;
+        if (from.is_pointlike() && type.is_pointlike() && !type.is_array()) return src;
+        int t = temp(type, storage_of(src));
+        assign(t, src);
+        return t;
+    }
+
+    // ---- parameters and declarations --------------------------------------------
+
+    void param(const VarDecl& p) {
+        int id = new_variable(p, SymbolKind::Param, p.storage);
+        Symbol& s = obj_.symbols[id];
+        if (!p.init) return;
+        std::string space;
+        if (fold_constant(*p.init, p.type, s.value, &space)) {
+            s.space = space;
+            return;
+        }
+        s.value = ConstValue{};
+        s.init_begin = here();
+        loc_ = p.init->loc;
+        init_variable(p, id);
+        obj_.symbols[id].init_end = here();
+    }
+
+    void init_variable(const VarDecl& v, int id) {
+        if (v.init_is_list) {
+            for (size_t i = 0; i < v.init->args.size(); ++i) {
+                int val = convert(expr(*v.init->args[i]), v.type.element());
+                emit("aassign", {id, const_float(float(i)), val}, 1u);
+            }
+            return;
+        }
+        int val = expr(*v.init);
+        assign(id, convert(val, v.type));
+    }
+
+    void declaration(const VarDecl& v) {
+        if (v.is_extern) return;
+        int id = new_variable(v, SymbolKind::Local, v.storage);
+        if (v.init) init_variable(v, id);
+    }
+
+    // ---- statements -------------------------------------------------------------
+
+    void block(const Stmt& s) {
+        for (auto& st : s.body) stmt(*st);
+    }
+
+    void stmt(const Stmt& s) {
+        loc_ = s.loc;
+        switch (s.kind) {
+        case StmtKind::Block: block(s); return;
+        case StmtKind::Empty: case StmtKind::Function: return;
+        case StmtKind::Expr: expr(*s.expr); return;
+        case StmtKind::Decl:
+            for (auto& v : s.decls) declaration(*v);
+            return;
+        case StmtKind::If: {
+            int cond = expr(*s.expr);
+            loc_ = s.loc;
+            int op = emit("if", {cond});
+            stmt(*s.body[0]);
+            obj_.code[op].jump[0] = here();
+            if (s.body.size() > 1) stmt(*s.body[1]);
+            obj_.code[op].jump[1] = here();
+            return;
+        }
+        case StmtKind::While: case StmtKind::For: loop(s); return;
+        case StmtKind::Break: case StmtKind::Continue:
+            emit(s.kind == StmtKind::Break ? "break" : "continue", {const_float(float(s.count))});
+            return;
+        case StmtKind::Return: {
+            Frame& f = frames_.back();
+            if (s.expr && f.result != kNone) assign(f.result, convert(expr(*s.expr), type_of(f.result)));
+            loc_ = s.loc;
+            emit("return", {});
+            return;
+        }
+        case StmtKind::Illuminance: case StmtKind::Illuminate: case StmtKind::Solar: case StmtKind::Gather:
+            lighting(s);
+            return;
+        }
+    }
+
+    // loop cond: [condition code] [body] [step]; jumps: condition, body, step, end.
+    void loop(const Stmt& s) {
+        if (s.init) expr(*s.init);
+        loc_ = s.loc;
+        int cond = temp(TypeDesc(BaseType::Float), Storage::Uniform);
+        int op = emit("loop", {cond}, 0);
+        obj_.code[op].jump[0] = here();
+        int c = expr(*s.expr);
+        obj_.symbols[cond].storage = storage_of(c);
+        assign(cond, c);
+        obj_.code[op].jump[1] = here();
+        stmt(*s.body[0]);
+        obj_.code[op].jump[2] = here();
+        if (s.step) expr(*s.step);
+        obj_.code[op].jump[3] = here();
+    }
+
+    void lighting(const Stmt& s) {
+        static const char* ops[] = {"illuminance", "illuminate", "solar", "gather"};
+        int k = s.kind == StmtKind::Illuminance ? 0 : s.kind == StmtKind::Illuminate ? 1 : s.kind == StmtKind::Solar ? 2 : 3;
+        std::vector<int> args;
+        for (auto& a : s.args) args.push_back(expr(*a));
+        // Positions, axes and angles as the statement wants them.
+        size_t first = !args.empty() && type_of(args[0]).is_string() ? 1 : 0;
+        if (s.kind == StmtKind::Gather) first = 1;
+        static const TypeDesc forms[] = {TypeDesc(BaseType::Point), TypeDesc(BaseType::Vector), TypeDesc(BaseType::Float)};
+        for (size_t i = first, j = s.kind == StmtKind::Solar ? 1 : 0; i < args.size() && j < 3; ++i, ++j)
+            args[i] = convert(args[i], forms[j]);
+        loc_ = s.loc;
+        int op = emit(ops[k], args);
+        stmt(*s.body[0]);
+        obj_.code[op].jump[0] = here();
+        if (s.body.size() > 1) stmt(*s.body[1]);
+        obj_.code[op].jump[1] = here();
+    }
+
+    // ---- expressions ------------------------------------------------------------
+
+    int expr(const Expr& e) {
+        SourceLoc saved = loc_;
+        loc_ = e.loc;
+        int r = expr_inner(e);
+        loc_ = saved;
+        return r;
+    }
+
+    int expr_inner(const Expr& e) {
+        switch (e.kind) {
+        case ExprKind::Number: return const_float(float(e.number));
+        case ExprKind::String: return const_string(e.text);
+        case ExprKind::Name:
+            if (!e.var) return const_float(float(M_PI));
+            return variable(e.var);
+        case ExprKind::Unary: {
+            int a = expr(*e.args[0]);
+            if (e.op == '+') return a;
+            int t = temp(e.type, storage_of(a));
+            emit(e.op == '-' ? "neg" : "not", {t, a}, 1u);
+            return t;
+        }
+        case ExprKind::Binary: return binary(e);
+        case ExprKind::Assign: return assignment(e);
+        case ExprKind::Ternary: return ternary(e);
+        case ExprKind::Call: return e.function ? inline_call(e) : builtin_call(e);
+        case ExprKind::Index: {
+            int a = expr(*e.args[0]);
+            int i = expr(*e.args[1]);
+            int t = temp(e.type, join({a, i}));
+            emit("aref", {t, a, i}, 1u);
+            return t;
+        }
+        case ExprKind::Cast: return cast(e);
+        case ExprKind::Tuple: return tuple(e, e.type, "");
+        }
+        return kNone;
+    }
+
+    int binary(const Expr& e) {
+        static const char* ops[] = {"add", "sub", "mul", "div", "dot", "cross", "lt", "le",
+                                    "gt",  "ge",  "eq",  "neq", "and", "or"};
+        int a = expr(*e.args[0]);
+        int b = expr(*e.args[1]);
+        // Arithmetic on mixed operands promotes the float side first.
+        if (e.binop <= BinOp::Div && !e.type.is_matrix()) {
+            a = convert_operand(a, e.type);
+            b = convert_operand(b, e.type);
+        }
+        int t = temp(e.type, join({a, b}));
+        emit(ops[int(e.binop)], {t, a, b}, 1u);
+        return t;
+    }
+
+    int convert_operand(int sym, TypeDesc want) {
+        TypeDesc t = type_of(sym);
+        if (t.is_float() && !want.is_float()) return convert(sym, want);
+        return sym;
+    }
+
+    int assignment(const Expr& e) {
+        const Expr& lhs = *e.args[0];
+        int value;
+        if (e.op == '=') {
+            value = expr(*e.args[1]);
+        } else {
+            static const std::map<char, const char*> ops = {{'+', "add"}, {'-', "sub"}, {'*', "mul"}, {'/', "div"}};
+            int cur = expr(lhs);
+            int rhs = expr(*e.args[1]);
+            TypeDesc lt = type_of(cur);
+            if (!lt.is_matrix()) rhs = convert_operand(rhs, lt);
+            value = temp(lt, join({cur, rhs}));
+            emit(ops.at(e.op), {value, cur, rhs}, 1u);
+        }
+        if (lhs.kind == ExprKind::Index) {
+            int arr = expr(*lhs.args[0]);
+            int idx = expr(*lhs.args[1]);
+            int v = convert(value, type_of(arr).element());
+            emit("aassign", {arr, idx, v}, 1u);
+            return v;
+        }
+        int dst = variable(lhs.var);
+        assign(dst, convert(value, type_of(dst)));
+        return dst;
+    }
+
+    // c ? a : b runs only the branch each point takes.
+    int ternary(const Expr& e) {
+        int cond = expr(*e.args[0]);
+        int result = temp(e.type, Storage::Varying);
+        int op = emit("if", {cond});
+        assign(result, convert(expr(*e.args[1]), e.type));
+        obj_.code[op].jump[0] = here();
+        assign(result, convert(expr(*e.args[2]), e.type));
+        obj_.code[op].jump[1] = here();
+        return result;
+    }
+
+    int tuple(const Expr& e, TypeDesc type, const std::string& space) {
+        std::vector<int> args;
+        if (!space.empty()) args.push_back(const_string(space));
+        Storage st = Storage::Uniform;
+        for (auto& a : e.args) {
+            args.push_back(expr(*a));
+            if (storage_of(args.back()) == Storage::Varying) st = Storage::Varying;
+        }
+        ConstValue folded;
+        if (space.empty() && fold_constant(e, type, folded)) return const_floats(type, folded.floats);
+        int t = temp(type, st);
+        args.insert(args.begin(), t);
+        emit("construct", args, 1u);
+        return t;
+    }
+
+    // type "space" value: components given in a named space (or color space).
+    int cast(const Expr& e) {
+        const Expr& a = *e.args[0];
+        TypeDesc to = e.cast_type;
+        if (a.kind == ExprKind::Tuple) return tuple(a, to, e.text);
+        int v = expr(a);
+        if (e.text.empty()) {
+            if (type_of(v).is_triple() && to.is_triple() && type_of(v) != to) {
+                // A cast between triples keeps the numbers and changes the type.
+                int t = temp(to, storage_of(v));
+                assign(t, v);
+                return t;
+            }
+            return convert(v, to);
+        }
+        v = convert(v, to);
+        int t = temp(to, storage_of(v));
+        if (to.is_matrix() || to.is_color() || type_of(v).is_float()) {
+            emit("construct", {t, const_string(e.text), v}, 1u);
+            return t;
+        }
+        const char* fn = to.base == BaseType::Point ? "transform" : to.base == BaseType::Vector ? "vtransform" : "ntransform";
+        emit(fn, {t, const_string(e.text), const_string("current"), v}, 1u);
+        return t;
+    }
+
+    // ---- calls --------------------------------------------------------------------
+
+    int builtin_call(const Expr& e) {
+        const BuiltinSignature& sig = *e.builtin;
+        std::vector<int> args;
+        uint32_t written = 0;
+        int result = kNone;
+        Storage st = sig.flags & kAlwaysVarying ? Storage::Varying : Storage::Uniform;
+        if (!sig.result.is_void()) {
+            result = temp(sig.result, Storage::Uniform);
+            args.push_back(result);
+            written |= 1u;
+        }
+        std::vector<const BuiltinParam*> formals = bind_arguments(sig, e.args.size());
+        int channel = kNone;
+        for (size_t i = 0; i < e.args.size(); ++i) {
+            const Expr& a = *e.args[i];
+            const BuiltinParam* p = formals[i];
+            int v;
+            if (i == 0 && a.kind == ExprKind::Index && a.args[0]->type.is_string()) {
+                v = expr(*a.args[0]);  // "name"[channel]
+                channel = expr(*a.args[1]);
+            } else {
+                v = expr(a);
+            }
+            if (p && p->kind == ParamKind::Single && !p->output) v = convert(v, p->type);
+            if (p && p->output) written |= 1u << args.size();
+            else if (storage_of(v) == Storage::Varying) st = Storage::Varying;
+            args.push_back(v);
+        }
+        if (channel != kNone) {
+            args.push_back(const_string("channel"));
+            args.push_back(channel);
+            if (storage_of(channel) == Storage::Varying) st = Storage::Varying;
+        }
+        if (result != kNone) obj_.symbols[result].storage = st;
+        emit(e.text, args, written);
+        return result != kNone ? result : const_float(0);
+    }
+
+    // Inlines a user function: formals alias the arguments (the language passes
+    // by reference); a non-output formal that the body writes gets a copy.
+    int inline_call(const Expr& e) {
+        const FunctionDecl& f = *e.function;
+        std::vector<int> actuals;
+        for (auto& a : e.args) actuals.push_back(e.args.empty() ? kNone : expr(*a));
+        Frame frame;
+        frame.function = &f;
+        Storage st = f.intrinsically_varying ? Storage::Varying : Storage::Uniform;
+        for (size_t i = 0; i < f.formals.size(); ++i) {
+            const VarDecl& formal = *f.formals[i];
+            int a = actuals[i];
+            if (!formal.output && storage_of(a) == Storage::Varying) st = Storage::Varying;
+            if (formal.output) {
+                frame.vars[&formal] = a;  // array elements arrive as temps: copied back below
+            } else if (formal.written || type_of(a) != formal.type) {
+                TypeDesc t = formal.type.arraylen < 0 ? type_of(a) : formal.type;
+                Storage fs = formal.storage_written ? formal.storage : Storage::Varying;
+                int copy = temp(t, fs == Storage::Varying ? Storage::Varying : storage_of(a));
+                assign(copy, a);
+                frame.vars[&formal] = copy;
+            } else {
+                frame.vars[&formal] = a;
+            }
+        }
+        if (!f.result.is_void()) frame.result = temp(f.result, st == Storage::Varying || f.has_return ? Storage::Varying : st);
+        if (!f.result.is_void() && st == Storage::Uniform && !f.intrinsically_varying)
+            obj_.symbols[frame.result].storage = Storage::Uniform;
+        int result = frame.result;
+        frames_.push_back(std::move(frame));
+        int op = emit("functioncall", {const_string(f.name)});
+        SourceLoc saved = loc_;
+        block(*f.body);
+        loc_ = saved;
+        obj_.code[op].jump[0] = here();
+        frames_.pop_back();
+        // Output arguments that were array elements: store the result back.
+        for (size_t i = 0; i < f.formals.size(); ++i) {
+            const Expr& a = *e.args[i];
+            if (f.formals[i]->output && a.kind == ExprKind::Index) {
+                int arr = expr(*a.args[0]);
+                int idx = expr(*a.args[1]);
+                emit("aassign", {arr, idx, actuals[i]}, 1u);
+            }
+        }
+        return result != kNone ? result : const_float(0);
+    }
+
+    // ---- what the shader needs ------------------------------------------------------
+
+    void compute_needs();
+};
+
+// Builtins that read globals without naming them, and which of their
+// arguments (or implicit globals) need derivatives.
+struct ImplicitUse {
+    const char* builtin;
+    std::vector<const char*> reads;
+};
+
+const std::vector<ImplicitUse>& implicit_uses() {
+    static const std::vector<ImplicitUse> table = {
+        {"diffuse", {"P"}},  {"specular", {"P"}}, {"phong", {"P"}}, {"ambient", {}},
+        {"specularbrdf", {}}, {"faceforward", {"Ng"}},
+    };
+    return table;
+}
+
+bool takes_derivatives(const std::string& op) {
+    return op == "Du" || op == "Dv" || op == "Deriv" || op == "area" || op == "calculatenormal" ||
+           op == "filterstep" || op == "filterwidth" || op == "texture" || op == "environment" || op == "shadow";
+}
+
+void Lowering::compute_needs() {
+    const auto& reg = BuiltinRegistry::standard();
+    std::set<std::string> read, written, derivs, categories, textures;
+    // Which globals flow into each symbol, iterated to a fixed point (loops).
+    std::vector<std::set<int>> deps(obj_.symbols.size());
+    for (size_t i = 0; i < obj_.symbols.size(); ++i)
+        if (obj_.symbols[i].kind == SymbolKind::Global) deps[i].insert(int(i));
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (const Instruction& ins : obj_.code)
+            for (size_t w = 0; w < ins.args.size(); ++w) {
+                if (!ins.writes(w)) continue;
+                for (size_t r = 0; r < ins.args.size(); ++r) {
+                    if (ins.writes(r) && r != w) continue;
+                    for (int g : deps[ins.args[r]]) changed |= deps[ins.args[w]].insert(g).second;
+                }
+            }
+    }
+    auto global_name = [&](int sym) { return obj_.symbols[sym].name; };
+    for (const Instruction& ins : obj_.code) {
+        for (size_t i = 0; i < ins.args.size(); ++i) {
+            const Symbol& s = obj_.symbols[ins.args[i]];
+            if (s.kind != SymbolKind::Global) continue;
+            (ins.writes(i) ? written : read).insert(s.name);
+            if (ins.writes(i) && ins.op != "assign") read.insert(s.name);  // may be read-modify-write
+        }
+        const Builtin* b = reg.find(ins.op);
+        if (b) {
+            for (const ImplicitUse& u : implicit_uses())
+                if (ins.op == u.builtin)
+                    for (const char* g : u.reads) read.insert(g);
+            if (b->any_has(kCallsLights)) obj_.calls_lights = true;
+            if (b->any_has(kTracesRays)) obj_.traces_rays = true;
+            if (b->any_has(kUsesTextures) && ins.op != "bake") {
+                size_t name_arg = b->signatures[0].result.is_void() ? 0 : 1;
+                if (name_arg < ins.args.size()) {
+                    const Symbol& n = obj_.symbols[ins.args[name_arg]];
+                    textures.insert(n.kind == SymbolKind::Const && !n.value.strings.empty() ? n.value.strings[0] : "*");
+                }
+            }
+        }
+        if (ins.op == "texture" && ins.args.size() >= 2) {
+            // texture(name) with no coordinates reads s and t.
+            bool coords = ins.args.size() > 2 && type_of(ins.args[2]).is_float();
+            if (!coords) read.insert({"s", "t"}), derivs.insert({"s", "t"});
+        }
+        if (takes_derivatives(ins.op)) {
+            for (size_t i = 0; i < ins.args.size(); ++i)
+                if (!ins.writes(i) && !type_of(ins.args[i]).is_string())
+                    for (int g : deps[ins.args[i]]) derivs.insert(global_name(g));
+        }
+        if (ins.op == "illuminance") {
+            obj_.calls_lights = true;
+            const Symbol& c = obj_.symbols[ins.args[0]];
+            if (!c.type.is_string()) categories.insert("");
+            else categories.insert(c.kind == SymbolKind::Const ? c.value.strings[0] : "*");
+        }
+        if (ins.op == "gather") obj_.traces_rays = true;
+    }
+    // Derivatives are taken along the grid: they need u, v or P of neighbours.
+    for (const std::string& g : derivs) read.insert(g);
+    obj_.globals_read.assign(read.begin(), read.end());
+    obj_.globals_written.assign(written.begin(), written.end());
+    obj_.globals_needing_derivatives.assign(derivs.begin(), derivs.end());
+    obj_.light_categories.assign(categories.begin(), categories.end());
+    obj_.textures.assign(textures.begin(), textures.end());
+}
+
+}  // namespace
+
+ShaderObject lower(const ShaderDecl& shader, Diagnostics& diags) { return Lowering(shader, diags).run(); }
+
+}  // namespace sheen

@@ -1,0 +1,667 @@
+#include "preprocess.h"
+
+#include "sheen/version.h"
+
+#include <boost/wave.hpp>
+#include <boost/wave/cpplexer/cpp_lex_iterator.hpp>
+#include <boost/wave/cpplexer/cpp_lex_token.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace sheen {
+namespace {
+
+namespace wave = boost::wave;
+using Token = wave::cpplexer::lex_token<>;
+using Position = Token::position_type;
+using LexIterator = wave::cpplexer::lex_iterator<Token>;
+
+constexpr int kMaxIncludeDepth = 64;
+// A jump of at most this many lines forward in the same file is written as
+// empty lines rather than as a marker.
+constexpr int kMaxBlankLines = 8;
+// Stands for a backslash inside string literals while Wave reads them: see
+// protect_unknown_escapes. DEL is rejected in the source, so it is free.
+constexpr char kBackslashStandIn = '\x7f';
+
+// C99 leaves `and`, `or`, `not`... identifiers (C++ would make them
+// operators) and has long long and variadic macros. Numbers are read as C's
+// pp-numbers; include guards are detected so that a guarded header is not
+// read twice.
+const auto kLanguage = wave::language_support(wave::support_c99 | wave::support_option_no_character_validation |
+                                              wave::support_option_prefer_pp_numbers |
+                                              wave::support_option_include_guard_detection);
+
+// Thrown once a fatal error has been reported, to leave Wave.
+struct Abort {};
+
+std::string_view trim(std::string_view s) {
+    size_t b = s.find_first_not_of(" \t\n");
+    if (b == std::string_view::npos) return {};
+    return s.substr(b, s.find_last_not_of(" \t\n") - b + 1);
+}
+
+std::string restore_backslashes(std::string s) {
+    std::replace(s.begin(), s.end(), kBackslashStandIn, '\\');
+    return s;
+}
+
+std::optional<std::string> read_file(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) return std::nullopt;
+    return std::move(text).str();
+}
+
+// --- Preparing a file's text for Wave ---------------------------------------
+
+// Wave's lexer rejects control characters other than \t \n \v \f \r; DEL is
+// rejected here too, to serve as kBackslashStandIn.
+bool is_invalid_byte(unsigned char c) {
+    return (c < 0x20 && c != '\t' && c != '\n' && c != '\v' && c != '\f' && c != '\r') || c == 0x7f;
+}
+
+// Copies raw with CRLF as LF, and a lone CR, a NUL or another control byte as
+// a space (reporting the first bad byte of each line), and adds a missing
+// final newline (Wave warns about it). No byte moves to another line or
+// column, so positions stay the source's.
+std::string clean_bytes(std::string_view raw, int file, Diagnostics& diags) {
+    std::string text;
+    text.reserve(raw.size() + 1);
+    int line = 1, col = 1;
+    bool line_reported = false;
+    for (size_t i = 0; i < raw.size(); ++i) {
+        char c = raw[i];
+        if (c == '\r' && i + 1 < raw.size() && raw[i + 1] == '\n') continue;
+        if (c == '\r') {
+            c = ' ';  // SourceManager splits lines at LF only, so a lone CR must not end one for Wave
+        } else if (is_invalid_byte(static_cast<unsigned char>(c))) {
+            if (!line_reported)
+                diags.error({file, line, col},
+                            fmt::format("invalid character '\\x{:02x}' in source", static_cast<unsigned char>(c)));
+            line_reported = true;
+            c = ' ';
+        }
+        text += c;
+        if (c == '\n') {
+            ++line;
+            col = 1;
+            line_reported = false;
+        } else {
+            ++col;
+        }
+    }
+    if (!text.empty() && text.back() != '\n') text += '\n';
+    return text;
+}
+
+bool is_hex_run(std::string_view s, size_t n) {
+    return s.size() >= n && std::all_of(s.begin(), s.begin() + n, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+}
+
+// Whether s (the text after a backslash) starts with an escape that Wave's
+// lexer accepts in a string literal.
+bool is_c_escape(std::string_view s) {
+    if (s.empty()) return false;
+    switch (s[0]) {
+    case 'a': case 'b': case 'f': case 'n': case 'r': case 't': case 'v':
+    case '?': case '\'': case '"': case '\\':
+        return true;
+    case 'x': return is_hex_run(s.substr(1), 1);
+    case 'u': return is_hex_run(s.substr(1), 4);
+    case 'U': return is_hex_run(s.substr(1), 8);
+    default: return s[0] >= '0' && s[0] <= '7';
+    }
+}
+
+// Whether the text after a '#' names an #include (or #include_next).
+bool is_include_directive(std::string_view after_pound) {
+    size_t b = after_pound.find_first_not_of(" \t");
+    return b != std::string_view::npos && after_pound.substr(b).starts_with("include");
+}
+
+// Wave's lexer breaks a string literal that holds an escape C does not know
+// ("C:\maps\wood.tx", "\d") into stray tokens, where RSL compilers keep the
+// string as written. So the backslash of each such escape becomes
+// kBackslashStandIn, which Wave takes as a plain character and which every
+// text leaving Wave turns back into a backslash. #include lines are left
+// alone (Wave reads their file names raw), and so are character literals,
+// which RSL does not have.
+void protect_unknown_escapes(std::string& text) {
+    enum class In { Code, LineComment, BlockComment, String } in = In::Code;
+    bool line_start = true;  // nothing but blanks and comments yet on this line
+    for (size_t i = 0; i < text.size(); ++i) {
+        char c = text[i];
+        char next = i + 1 < text.size() ? text[i + 1] : '\0';
+        if (c == '\\' && next == '\n') {  // a continued line goes on in the same state
+            ++i;
+            continue;
+        }
+        switch (in) {
+        case In::Code:
+            if (c == '\n') {
+                line_start = true;
+            } else if (c == '/' && (next == '/' || next == '*')) {
+                in = next == '/' ? In::LineComment : In::BlockComment;
+                ++i;
+            } else if (c == '#' && line_start && is_include_directive(std::string_view(text).substr(i + 1))) {
+                i = text.find('\n', i) - 1;  // the text ends with a newline: see clean_bytes
+            } else if (c != ' ' && c != '\t') {
+                line_start = false;
+                if (c == '"') in = In::String;
+            }
+            break;
+        case In::LineComment:
+            if (c == '\n') {
+                in = In::Code;
+                line_start = true;
+            }
+            break;
+        case In::BlockComment:
+            if (c == '*' && next == '/') {
+                in = In::Code;
+                ++i;
+            } else if (c == '\n') {
+                line_start = true;  // Wave takes a comment over several lines as a line break
+            }
+            break;
+        case In::String:
+            if (c == '"' || c == '\n') {  // an unterminated string ends with its line, as in Wave
+                in = In::Code;
+                line_start = c == '\n';
+            } else if (c == '\\') {
+                if (is_c_escape(std::string_view(text).substr(i + 1)))
+                    ++i;
+                else
+                    text[i] = kBackslashStandIn;
+            }
+            break;
+        }
+    }
+}
+
+// Wave's lexer drops each backslash-newline (or ??/-newline) before it counts
+// columns, so on a continued line its columns run on from the line before.
+// For each 1-based line, how far ahead they are; empty when no line is
+// continued.
+std::vector<int> continuation_shifts(std::string_view text) {
+    std::vector<int> shifts;
+    if (text.find("\\\n") == std::string_view::npos && text.find("?\?/\n") == std::string_view::npos) return shifts;
+    shifts = {0, 0};
+    size_t begin = 0;
+    for (size_t end; (end = text.find('\n', begin)) != std::string_view::npos; begin = end + 1) {
+        std::string_view line = text.substr(begin, end - begin);
+        int shift = 0;
+        if (line.ends_with('\\'))
+            shift = shifts.back() + int(line.size()) - 1;
+        else if (line.ends_with("?\?/"))
+            shift = shifts.back() + int(line.size()) - 3;
+        shifts.push_back(shift);
+    }
+    return shifts;
+}
+
+// A file as Wave reads it.
+struct SourceFile {
+    int id = -1;                // in the SourceManager, which has the text as read from disk
+    std::string text;           // see clean_bytes and protect_unknown_escapes
+    std::vector<int> shifts;    // see continuation_shifts
+
+    int shift(int line) const { return line >= 0 && line < int(shifts.size()) ? shifts[line] : 0; }
+};
+
+// --- Laying out the output -----------------------------------------------
+
+std::string quote_path(std::string_view path) {
+    std::string q = "\"";
+    for (char c : path) {
+        if (c == '\\' || c == '"') q += '\\';
+        q += c;
+    }
+    return q + '"';
+}
+
+// Writes tokens at their source positions, with a #line marker wherever the
+// output does not simply go on down the same file.
+class Writer {
+public:
+    explicit Writer(const SourceManager& sources) : sources_(sources) {}
+
+    // at must be in a registered file.
+    void put(SourceLoc at, std::string_view text) {
+        at.col = std::max(at.col, 1);
+        if (!goes_on_to(at, text)) {
+            if (next_.col > 1) out_ += '\n';
+            out_ += fmt::format("#line {} {}\n", at.line, quote_path(sources_.path(at.file)));
+            next_ = {at.file, at.line, 1};
+        } else if (at.line > next_.line) {
+            out_.append(at.line - next_.line, '\n');
+            next_ = {at.file, at.line, 1};
+        }
+        out_.append(at.col - next_.col, ' ');
+        out_ += text;
+        prev_ = at;
+        prev_text_ = text;
+        next_.col = at.col + int(text.size());
+    }
+
+    std::string take() {
+        if (next_.col > 1) out_ += '\n';
+        return std::move(out_);
+    }
+
+private:
+    // Whether at can be reached from where the output is without a marker.
+    bool goes_on_to(SourceLoc at, std::string_view text) const {
+        if (at.file != next_.file || at.line < next_.line || at.line > next_.line + kMaxBlankLines) return false;
+        if (at.line > next_.line || at.col > next_.col) return true;
+        return at.col == next_.col && follows_in_source(text);
+    }
+
+    // Whether text stands right after the previous token in the source line, so
+    // that writing them together cannot glue two tokens into one (as `-` and a
+    // macro's `-1` would).
+    bool follows_in_source(std::string_view text) const {
+        std::string_view line = sources_.line(prev_.file, prev_.line);
+        size_t start = size_t(prev_.col - 1);
+        return line.size() >= start + prev_text_.size() + text.size() &&
+               line.substr(start, prev_text_.size()) == prev_text_ &&
+               line.substr(start + prev_text_.size(), text.size()) == text;
+    }
+
+    const SourceManager& sources_;
+    std::string out_;
+    SourceLoc next_;  // where the next byte written would be in the source
+    SourceLoc prev_;  // the last token written, and its text
+    std::string prev_text_;
+};
+
+bool is_layout(wave::token_id id) {
+    return IS_CATEGORY(id, wave::WhiteSpaceTokenType) || IS_CATEGORY(id, wave::EOLTokenType) ||
+           IS_CATEGORY(id, wave::EOFTokenType) || id == wave::T_PLACEMARKER;
+}
+
+// --- One run of the preprocessor ------------------------------------------
+
+// The state of one preprocess_file/preprocess_text: the files read, the
+// include stack, and what Wave's hooks report.
+class Session {
+public:
+    Session(const PreprocessOptions& options, Diagnostics& diags) : options_(options), diags_(diags) {}
+
+    // Registers a file's text and prepares it for Wave.
+    SourceFile& add(const std::string& path, std::string raw) {
+        SourceFile& file = files_[path];
+        file.id = diags_.sources().add(path, raw);
+        file.text = clean_bytes(raw, file.id, diags_);
+        protect_unknown_escapes(file.text);
+        file.shifts = continuation_shifts(file.text);
+        return file;
+    }
+
+    // The file at path, read on first use; nullptr if it cannot be read.
+    SourceFile* load(const std::string& path) {
+        if (auto it = files_.find(path); it != files_.end()) return &it->second;
+        std::optional<std::string> raw = read_file(path);
+        return raw ? &add(path, std::move(*raw)) : nullptr;
+    }
+
+    // Preprocesses the main file.
+    std::optional<std::string> run(const std::string& path, std::string text);
+
+    // Writes one token that Wave produced.
+    void emit(const Token& token, Writer& out) {
+        wave::token_id id = wave::token_id(token);
+        if (is_layout(id)) return;
+        SourceLoc at = loc(token.get_position());
+        if (at.file < 0) at = last_call_;  // the body of a -D or built-in macro has no file
+        std::string text = restore_backslashes(token.get_value().c_str());
+        if (IS_CATEGORY(id, wave::UnknownTokenType) && text == "\"") {
+            diags_.error(at, "missing terminating \" character");
+            return;
+        }
+        out.put(at, text);
+    }
+
+    // --- Wave's hooks
+
+    // Finds an #include's file: see PreprocessOptions for the order.
+    bool locate(std::string& name, bool is_system, std::string& dir_path, std::string& native_name) {
+        name = restore_backslashes(name);  // a file name that a macro gave, as a string literal
+        std::vector<std::string> dirs;
+        if (!is_system) dirs.push_back(std::filesystem::path(include_stack_.back()).parent_path().string());
+        dirs.insert(dirs.end(), options_.include_dirs.begin(), options_.include_dirs.end());
+        dirs.insert(dirs.end(), options_.system_dirs.begin(), options_.system_dirs.end());
+        last_include_ = name;
+        for (const std::string& dir : dirs) {
+            std::string path = (std::filesystem::path(dir) / name).string();
+            if (load(path)) {
+                name = dir_path = native_name = path;
+                return true;
+            }
+        }
+        diags_.error(include_name_loc(), "include file not found: " + last_include_);
+        include_error_reported_ = true;  // Wave reports it again, through throw_exception
+        return false;
+    }
+
+    void entered(const std::string& path) { include_stack_.push_back(path); }
+    void left() { include_stack_.pop_back(); }
+
+    // Returns true to have Wave skip the directive: a #pragma.
+    bool directive(const Token& token) {
+        directive_at_ = loc(token.get_position());
+        directive_file_ = token.get_position().get_file().c_str();
+        directive_text_ = token.get_value().c_str();
+        if (wave::token_id(token) != wave::T_PP_PRAGMA) return false;
+        diags_.warning(directive_at_, "ignoring " + pragma_text(directive_at_));
+        return true;
+    }
+
+    // #error and #warning.
+    void message_directive(Severity severity, const std::string& directive, std::string_view message) {
+        std::string text = message.empty() ? directive : directive + " " + std::string(message);
+        diags_.report(severity, directive_at_, text);
+    }
+
+    // After a #line, the columns of continued lines can no longer be mended
+    // for the file it is in nor for the file it names.
+    void renumbered(const std::string& new_name) {
+        renumbered_.insert(directive_file_);
+        if (!new_name.empty()) renumbered_.insert(wave::util::impl::unescape_lit(new_name));
+    }
+
+    void macro_call(const Token& call) {
+        if (SourceLoc at = loc(call.get_position()); at.file >= 0) last_call_ = at;
+    }
+
+    void wave_error(const wave::preprocess_exception& e) {
+        using E = wave::preprocess_exception;
+        if (e.get_errorcode() == E::bad_include_file && include_error_reported_) {
+            include_error_reported_ = false;
+            return;
+        }
+        if (e.get_errorcode() == E::include_nesting_too_deep) {
+            diags_.error(include_name_loc(), fmt::format("#include nested too deeply (more than {} levels): {}",
+                                                         kMaxIncludeDepth, last_include_));
+            throw Abort{};
+        }
+        report(e);
+        if (!e.is_recoverable()) throw Abort{};
+    }
+
+    // Wave cannot go on after its lexer failed (it would hand out the last
+    // token again), so every lexer error is fatal.
+    [[noreturn]] void wave_error(const wave::cpplexer::cpplexer_exception& e) {
+        report(e);
+        throw Abort{};
+    }
+
+    // The input was cleaned of the bytes that the lexer rejects, which leaves
+    // an unterminated comment to fail on.
+    void report(const wave::cpplexer::cpplexer_exception& e) {
+        std::string_view what = e.description();
+        if (what.find("Unterminated 'C' style comment") != std::string_view::npos)
+            diags_.error(comment_start(e.file_name()), "unterminated /* comment");
+        else
+            diags_.error(loc(e.file_name(), int(e.line_no()), int(e.column_no())), message(what));
+    }
+
+    void report(const wave::preprocess_exception& e) {
+        using E = wave::preprocess_exception;
+        SourceLoc at = loc(e.file_name(), int(e.line_no()), int(e.column_no()));
+        // Wave calls a few errors of C warnings; they stay errors here.
+        auto code = e.get_errorcode();
+        bool c_error = code == E::unbalanced_if_endif || code == E::bad_line_statement ||
+                       code == E::bad_line_number || code == E::bad_line_filename;
+        bool warning = e.get_severity() <= wave::util::severity_warning && e.is_recoverable() && !c_error;
+        diags_.report(warning ? Severity::Warning : Severity::Error, at, message(e.description()));
+    }
+
+private:
+    SourceLoc loc(const Position& p) { return loc(p.get_file().c_str(), int(p.get_line()), int(p.get_column())); }
+
+    // The place in a file that Wave's position names.
+    SourceLoc loc(std::string_view file, int line, int col) {
+        if (file != cached_name_) {
+            cached_name_ = file;
+            auto it = files_.find(cached_name_);
+            cached_file_ = it == files_.end() ? nullptr : &it->second;
+        }
+        if (!cached_file_) return {other_file_id(cached_name_), line, col};
+        if (!renumbered_.count(cached_name_)) col -= cached_file_->shift(line);
+        return {cached_file_->id, line, std::max(col, 0)};
+    }
+
+    // A file that was not read: one a #line names (quoted if it can be read),
+    // or Wave's <command line> and <built-in>, which are none.
+    int other_file_id(const std::string& name) {
+        if (name.empty() || name[0] == '<') return -1;
+        int id = diags_.sources().find_or_load(name);
+        return id >= 0 ? id : diags_.sources().add(name, "");
+    }
+
+    // Where the file name of the last #include is (else its '#').
+    SourceLoc include_name_loc() const {
+        SourceLoc at = directive_at_;
+        size_t offset = directive_text_.find_first_of("\"<");
+        if (offset != std::string::npos && at.col > 0) at.col += int(offset);
+        return at;
+    }
+
+    // The #pragma line from its '#' (found_directive gets no more of it).
+    std::string pragma_text(SourceLoc at) const {
+        std::string_view line = diags_.sources().line(at.file, at.line);
+        size_t start = line.find("pragma", at.col > 0 ? size_t(at.col - 1) : 0);
+        std::string_view rest = start == std::string_view::npos ? "" : trim(line.substr(start + 6));
+        return rest.empty() ? "#pragma" : "#pragma " + std::string(rest);
+    }
+
+    // Where the unterminated comment in file starts: after the last token that
+    // Wave's lexer reads there (Wave reports the end of the file).
+    SourceLoc comment_start(const std::string& name) {
+        SourceFile& file = files_.at(name);
+        int line = 1, col = 1;
+        try {
+            for (LexIterator t(file.text.begin(), file.text.end(), Position(name.c_str()), kLanguage), end; t != end;
+                 ++t) {
+                line = int((*t).get_position().get_line());
+                col = int((*t).get_position().get_column());
+                for (char c : std::string_view((*t).get_value().c_str())) {
+                    if (c == '\n') {
+                        ++line;
+                        col = 1;
+                    } else {
+                        ++col;
+                    }
+                }
+            }
+        } catch (const wave::cpplexer::cpplexer_exception&) {
+            // the comment: line and col are where it starts
+        }
+        return {file.id, line, std::max(col - file.shift(line), 1)};
+    }
+
+    // Wave's message without its leading "error: ".
+    static std::string message(std::string_view what) {
+        if (size_t colon = what.find(": "); colon != std::string_view::npos) what.remove_prefix(colon + 2);
+        return restore_backslashes(std::string(what));
+    }
+
+    const PreprocessOptions& options_;
+    Diagnostics& diags_;
+    std::unordered_map<std::string, SourceFile> files_;  // by path; node-based, so pointers stay valid
+    std::vector<std::string> include_stack_;
+    std::unordered_set<std::string> renumbered_;
+    std::string cached_name_;
+    SourceFile* cached_file_ = nullptr;
+    SourceLoc directive_at_;  // the last directive: where, in which file as Wave names it, its token
+    std::string directive_file_, directive_text_;
+    std::string last_include_;
+    bool include_error_reported_ = false;
+    SourceLoc last_call_;  // the last macro invocation in a file
+};
+
+// --- Wave's policies -------------------------------------------------------
+
+template <typename Tokens>
+std::string as_text(const Tokens& tokens) {
+    std::string text;
+    for (const Token& t : tokens) text += t.get_value().c_str();
+    return restore_backslashes(std::string(trim(text)));
+}
+
+class Hooks : public wave::context_policies::default_preprocessing_hooks {
+public:
+    explicit Hooks(Session& session) : session_(&session) {}
+    Session& session() const { return *session_; }
+
+    template <typename ContextT>
+    bool locate_include_file(ContextT&, std::string& file_path, bool is_system, char const*, std::string& dir_path,
+                             std::string& native_name) {
+        return session_->locate(file_path, is_system, dir_path, native_name);
+    }
+    template <typename ContextT>
+    void opened_include_file(ContextT const&, std::string const&, std::string const& path, bool) {
+        session_->entered(path);
+    }
+    template <typename ContextT>
+    void returning_from_include_file(ContextT const&) {
+        session_->left();
+    }
+    template <typename ContextT, typename TokenT>
+    bool found_directive(ContextT const&, TokenT const& directive) {
+        return session_->directive(directive);
+    }
+    template <typename ContextT, typename ContainerT>
+    bool found_error_directive(ContextT const&, ContainerT const& message) {
+        session_->message_directive(Severity::Error, "#error", as_text(message));
+        return true;
+    }
+    template <typename ContextT, typename ContainerT>
+    bool found_warning_directive(ContextT const&, ContainerT const& message) {
+        session_->message_directive(Severity::Warning, "#warning", as_text(message));
+        return true;
+    }
+    template <typename ContextT, typename ContainerT>
+    void found_line_directive(ContextT const&, ContainerT const&, unsigned int, std::string const& file_name) {
+        session_->renumbered(file_name);
+    }
+    template <typename ContextT, typename TokenT, typename ContainerT>
+    bool expanding_object_like_macro(ContextT const&, TokenT const&, ContainerT const&, TokenT const& call) {
+        session_->macro_call(call);
+        return false;
+    }
+    template <typename ContextT, typename TokenT, typename ContainerT, typename IteratorT>
+    bool expanding_function_like_macro(ContextT const&, TokenT const&, std::vector<TokenT> const&, ContainerT const&,
+                                       TokenT const& call, std::vector<ContainerT> const&, IteratorT const&,
+                                       IteratorT const&) {
+        session_->macro_call(call);
+        return false;
+    }
+    // Wave goes on after a recoverable error when this returns.
+    template <typename ContextT, typename ExceptionT>
+    void throw_exception(ContextT const&, ExceptionT const& e) {
+        session_->wave_error(e);
+    }
+
+private:
+    Session* session_;
+};
+
+// Reads an included file through the Session, which registers and prepares it.
+struct ReadThroughSession {
+    template <typename IterContext>
+    class inner {
+    public:
+        template <typename PositionT>
+        static void init_iterators(IterContext& iter_ctx, PositionT const& act_pos, wave::language_support language) {
+            using iterator_type = typename IterContext::iterator_type;
+            SourceFile* file = iter_ctx.ctx.get_hooks().session().load(iter_ctx.filename.c_str());
+            if (!file) {
+                BOOST_WAVE_THROW_CTX(iter_ctx.ctx, wave::preprocess_exception, bad_include_file,
+                                     iter_ctx.filename.c_str(), act_pos);
+                return;
+            }
+            iter_ctx.first = iterator_type(file->text.begin(), file->text.end(), PositionT(iter_ctx.filename), language);
+            iter_ctx.last = iterator_type();
+        }
+    };
+};
+
+using Context = wave::context<std::string::iterator, LexIterator, ReadThroughSession, Hooks>;
+
+void define_macros(Context& ctx, const PreprocessOptions& options) {
+    ctx.add_macro_definition(std::string("SHEEN=1"));
+    ctx.add_macro_definition("SHEEN_VERSION=" + std::to_string(SHEEN_VERSION));
+    for (const std::string& define : options.defines) {
+        std::string definition = define.find('=') == std::string::npos ? define + "=1" : define;
+        // A later definition replaces an earlier one instead of clashing with it.
+        ctx.remove_macro_definition(definition.substr(0, definition.find_first_of("(=")), true);
+        ctx.add_macro_definition(definition);
+    }
+    for (const std::string& name : options.undefines) ctx.remove_macro_definition(name, true);
+}
+
+std::optional<std::string> Session::run(const std::string& path, std::string text) {
+    try {
+        SourceFile& main = add(path, std::move(text));
+        include_stack_ = {path};
+        last_call_ = {main.id, 1, 1};
+        Context ctx(main.text.begin(), main.text.end(), path.c_str(), Hooks(*this));
+        ctx.set_language(kLanguage);  // and resets the predefined macros to C99's
+        ctx.set_max_include_nesting_depth(kMaxIncludeDepth);
+        define_macros(ctx, options_);
+        Writer out(diags_.sources());
+        // Made here rather than by ctx.begin(), which would make the path absolute.
+        Context::iterator_type it(ctx, main.text.begin(), main.text.end(), Position(path.c_str()));
+        for (Context::iterator_type end = ctx.end(); it != end; ++it) {
+            if (diags_.too_many_errors()) return std::nullopt;
+            emit(*it, out);
+        }
+        return out.take();
+    } catch (const Abort&) {
+        // reported
+    } catch (const wave::preprocess_exception& e) {  // thrown without the hook
+        report(e);
+    } catch (const wave::cpplexer::cpplexer_exception& e) {  // thrown without the hook
+        report(e);
+    } catch (const std::exception& e) {
+        diags_.error({}, std::string("preprocessor failure: ") + e.what());
+    } catch (...) {
+        diags_.error({}, "preprocessor failure");
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> preprocess_text(const std::string& name, std::string text, const PreprocessOptions& options,
+                                           Diagnostics& diags) {
+    Session session(options, diags);
+    return session.run(name, std::move(text));
+}
+
+std::optional<std::string> preprocess_file(const std::string& path, const PreprocessOptions& options,
+                                           Diagnostics& diags) {
+    std::optional<std::string> text = read_file(path);
+    if (!text) {
+        diags.error({}, "cannot read file: " + path);
+        return std::nullopt;
+    }
+    return preprocess_text(path, std::move(*text), options, diags);
+}
+
+}  // namespace sheen

@@ -1,0 +1,231 @@
+// Calls: user functions and builtins, overload resolution by argument
+// types and by the type the context asks for (return-type polymorphism).
+#include "sema_impl.h"
+
+#include "bind_args.h"
+
+#include <fmt/format.h>
+
+#include <limits>
+
+namespace sheen {
+
+namespace {
+
+constexpr int kNoMatch = std::numeric_limits<int>::max();
+
+// The first argument of these may be `name[channel]`.
+bool takes_channel(const std::string& name) { return name == "texture" || name == "environment" || name == "shadow"; }
+
+bool is_bare_triple(const Expr& e) { return e.kind == ExprKind::Tuple && e.args.size() == 3; }
+
+// The cost of passing `arg` where `param` is wanted; kNoMatch if it cannot be.
+int conversion_cost(const Expr& arg, TypeDesc param) {
+    TypeDesc a = arg.type;
+    if (is_error(a)) return 0;
+    if (param.is_array() || a.is_array()) {
+        if (a.base != param.base || !a.is_array() || !param.is_array()) return kNoMatch;
+        return param.arraylen < 0 || param.arraylen == a.arraylen ? 0 : kNoMatch;
+    }
+    if (a == param) return 0;
+    if (is_bare_triple(arg) && param.is_triple()) return 0;
+    if (a.is_float() && (param.is_triple() || param.is_matrix())) return 2;
+    if (a.is_pointlike() && param.is_pointlike()) return 1;
+    return kNoMatch;
+}
+
+// How well a result type suits what the context wants: an exact type first,
+// then one that converts; with no wish, float first (as PRMan and Aqsis do).
+int result_cost(TypeDesc result, TypeDesc expected) {
+    if (expected.is_void() || is_error(expected)) return result.is_float() ? 0 : result.is_void() ? 0 : 1;
+    if (result == expected) return 0;
+    if (result.is_pointlike() && expected.is_pointlike()) return 1;
+    if (result.is_float() && (expected.is_triple() || expected.is_matrix())) return 2;
+    return 3;
+}
+
+std::string arg_types(const Expr& call) {
+    std::string s;
+    for (auto& a : call.args) s += (s.empty() ? "" : ", ") + (is_error(a->type) ? std::string("?") : a->type.name());
+    return s;
+}
+
+}  // namespace
+
+TypeDesc Sema::call_expr(Expr& e, TypeDesc expected) {
+    bool channel = false;
+    for (size_t i = 0; i < e.args.size(); ++i) {
+        Expr& a = *e.args[i];
+        if (i == 0 && takes_channel(e.text) && a.kind == ExprKind::Index) {
+            // "map.tx"[ch]: the index selects the first channel; the type is the name's.
+            TypeDesc nt = expr(*a.args[0]);
+            TypeDesc ct = expr(*a.args[1], TypeDesc(BaseType::Float));
+            if (!is_error(ct) && !ct.is_float()) diags_.error(a.args[1]->loc, "a texture channel must be a float");
+            a.type = nt;
+            a.storage = a.args[0]->storage;
+            channel = true;
+            continue;
+        }
+        expr(a);
+    }
+    for (auto& a : e.args)
+        if (is_error(a->type)) return kErrorType;
+
+    std::vector<FunctionDecl*> user = lookup_functions(e.text);
+    if (!user.empty() && !channel) {
+        TypeDesc t = call_user(e, user, expected);
+        if (e.function || !builtins_.find(e.text)) return t;
+    }
+    if (const Builtin* b = builtins_.find(e.text)) return call_builtin(e, *b, expected);
+    if (user.empty()) {
+        std::string hint = suggestion(e.text);
+        diags_.error(e.loc, hint.empty() ? fmt::format("unknown function '{}'", e.text)
+                                         : fmt::format("unknown function '{}'; did you mean '{}'?", e.text, hint));
+    }
+    return kErrorType;
+}
+
+TypeDesc Sema::call_user(Expr& e, std::vector<FunctionDecl*>& candidates, TypeDesc expected) {
+    FunctionDecl* best = nullptr;
+    int best_cost = kNoMatch;
+    for (FunctionDecl* f : candidates) {
+        if (f->formals.size() != e.args.size()) continue;
+        int cost = 0;
+        for (size_t i = 0; i < e.args.size() && cost != kNoMatch; ++i) {
+            int c = conversion_cost(*e.args[i], f->formals[i]->type);
+            // By reference: an output formal takes exactly its type.
+            if (f->formals[i]->output && c != 0) c = kNoMatch;
+            cost = c == kNoMatch ? kNoMatch : cost + 10 * c;
+        }
+        if (cost == kNoMatch) continue;
+        cost += result_cost(f->result, expected);
+        if (cost < best_cost) best = f, best_cost = cost;
+    }
+    if (!best) {
+        if (builtins_.find(e.text)) return kErrorType;  // the builtin of that name may fit
+        std::vector<std::string> protos;
+        for (FunctionDecl* f : candidates) {
+            std::string p = f->result.name() + " " + f->name + "(";
+            for (size_t i = 0; i < f->formals.size(); ++i)
+                p += (i ? ", " : "") + std::string(f->formals[i]->output ? "output " : "") + f->formals[i]->type.name();
+            protos.push_back(p + ")");
+        }
+        report_no_match(e, protos);
+        return kErrorType;
+    }
+    if (best->checking) {
+        diags_.error(e.loc, fmt::format("'{}' calls itself; the shading language has no recursion", e.text));
+        return kErrorType;
+    }
+    e.function = best;
+    Storage st = best->intrinsically_varying || (best->result_storage_written && best->result_storage == Storage::Varying)
+                     ? Storage::Varying
+                     : Storage::Uniform;
+    for (size_t i = 0; i < e.args.size(); ++i) {
+        VarDecl& formal = *best->formals[i];
+        Expr& arg = *e.args[i];
+        if (is_bare_triple(arg)) arg.type = formal.type;
+        if (formal.storage_written && formal.storage == Storage::Uniform && arg.storage == Storage::Varying)
+            diags_.error(arg.loc, fmt::format("argument {} of '{}' is varying but formal '{}' is uniform", i + 1,
+                                              e.text, formal.name));
+        if (!formal.output && arg.storage == Storage::Varying) st = Storage::Varying;
+    }
+    for (size_t i = 0; i < e.args.size(); ++i)
+        if (best->formals[i]->output) {
+            if (VarDecl* v = check_lvalue(*e.args[i], "pass as an output argument")) check_store(v, st, e.args[i]->loc);
+        }
+    for (const FunctionDecl::GlobalUse& use : best->global_uses) check_global_use(use, e.loc);
+    if (ctx_.function && best->intrinsically_varying) ctx_.function->intrinsically_varying = true;
+    e.storage = st;
+    return best->result;
+}
+
+TypeDesc Sema::call_builtin(Expr& e, const Builtin& b, TypeDesc expected) {
+    const BuiltinSignature* best = nullptr;
+    int best_cost = kNoMatch;
+    for (const BuiltinSignature& sig : b.signatures) {
+        int cost = 0;
+        size_t i = 0;
+        for (const BuiltinParam& p : sig.params) {
+            if (cost == kNoMatch) break;
+            switch (p.kind) {
+            case ParamKind::Single: {
+                if (i >= e.args.size()) {
+                    cost = kNoMatch;
+                    break;
+                }
+                int c = conversion_cost(*e.args[i], p.type);
+                if (p.output && c != 0 && !(p.type.is_pointlike() && e.args[i]->type.is_pointlike())) c = kNoMatch;
+                cost = c == kNoMatch ? kNoMatch : cost + 10 * c;
+                ++i;
+                break;
+            }
+            case ParamKind::AnyType:
+                if (i >= e.args.size()) cost = kNoMatch;
+                ++i;
+                break;
+            case ParamKind::Repeated:
+                for (; i < e.args.size() && cost != kNoMatch; ++i) {
+                    int c = conversion_cost(*e.args[i], p.type);
+                    cost = c == kNoMatch ? kNoMatch : cost + 10 * c;
+                }
+                break;
+            case ParamKind::OptionPairs:
+                if ((e.args.size() - i) % 2 != 0) cost = kNoMatch;
+                for (size_t k = i; k < e.args.size() && cost != kNoMatch; k += 2)
+                    if (!e.args[k]->type.is_string()) cost = kNoMatch;
+                i = e.args.size();
+                break;
+            case ParamKind::FormatArgs: i = e.args.size(); break;
+            }
+        }
+        if (cost == kNoMatch || i != e.args.size()) continue;
+        cost += result_cost(sig.result, expected);
+        if (cost < best_cost) best = &sig, best_cost = cost;
+    }
+    if (!best) {
+        std::vector<std::string> protos;
+        for (const BuiltinSignature& sig : b.signatures) protos.push_back(sig.prototype);
+        report_no_match(e, protos);
+        return kErrorType;
+    }
+    e.builtin = best;
+    if ((best->flags & kIlluminanceOnly) && ctx_.lighting != 1 && !ctx_.function)
+        diags_.error(e.loc, fmt::format("'{}' can be called only inside an illuminance statement", e.text));
+
+    Storage st = best->flags & kAlwaysVarying ? Storage::Varying : Storage::Uniform;
+    std::vector<const BuiltinParam*> param_of = bind_arguments(*best, e.args.size());
+    for (size_t k = 0; k < e.args.size(); ++k) {
+        const BuiltinParam* p = param_of[k];
+        Expr& arg = *e.args[k];
+        if (p && p->kind == ParamKind::Single && is_bare_triple(arg)) arg.type = p->type;
+        if (p && p->uniform_only && arg.storage == Storage::Varying)
+            diags_.error(arg.loc, fmt::format("argument {} of '{}' ({}) must be uniform", k + 1, e.text, p->name));
+        if (!(p && p->output) && arg.storage == Storage::Varying) st = Storage::Varying;
+    }
+    for (size_t k = 0; k < e.args.size(); ++k) {
+        const BuiltinParam* p = param_of[k];
+        if (!p || !p->output) continue;
+        VarDecl* v = check_lvalue(*e.args[k], "pass as an output argument");
+        // Message passing converts what it can at run time (and returns 0 otherwise).
+        if (v && p->kind != ParamKind::AnyType) check_store(v, st, e.args[k]->loc);
+    }
+    if (ctx_.function && st == Storage::Varying && (best->flags & kAlwaysVarying))
+        ctx_.function->intrinsically_varying = true;
+    e.storage = st;
+    return best->result;
+}
+
+void Sema::report_no_match(Expr& e, const std::vector<std::string>& prototypes) {
+    diags_.error(e.loc, fmt::format("no matching function for call to '{}({})'", e.text, arg_types(e)));
+    size_t shown = 0;
+    for (const std::string& p : prototypes) {
+        if (++shown > 12) {
+            diags_.note(SourceLoc{}, fmt::format("and {} more candidates", prototypes.size() - 12));
+            break;
+        }
+        diags_.note(SourceLoc{}, "candidate: " + p);
+    }
+}
+
+}  // namespace sheen

@@ -1,0 +1,306 @@
+// Expressions: types, storage classes and lvalues.
+#include "sema_impl.h"
+
+#include <fmt/format.h>
+
+namespace sheen {
+
+namespace {
+
+// The storage of a value computed from these operands.
+Storage join(Storage a, Storage b) { return a == Storage::Varying || b == Storage::Varying ? Storage::Varying : Storage::Uniform; }
+
+// The point-like result of mixing two point-like operands of + - * /:
+// point op vector is a point, point - point a vector, normal op normal a normal.
+TypeDesc pointlike_result(BinOp op, TypeDesc a, TypeDesc b) {
+    if (a == b) return op == BinOp::Sub && a.base == BaseType::Point ? TypeDesc(BaseType::Vector) : a;
+    if (a.base == BaseType::Point || b.base == BaseType::Point) return TypeDesc(BaseType::Point);
+    return TypeDesc(BaseType::Vector);
+}
+
+}  // namespace
+
+TypeDesc Sema::expr(Expr& e, TypeDesc expected) {
+    TypeDesc t;
+    switch (e.kind) {
+    case ExprKind::Number: t = TypeDesc(BaseType::Float); break;
+    case ExprKind::String: t = TypeDesc(BaseType::String); break;
+    case ExprKind::Name: t = name_expr(e); break;
+    case ExprKind::Unary: t = unary_expr(e, expected); break;
+    case ExprKind::Binary: t = binary_expr(e, expected); break;
+    case ExprKind::Assign: t = assign_expr(e); break;
+    case ExprKind::Ternary: t = ternary_expr(e, expected); break;
+    case ExprKind::Call: t = call_expr(e, expected); break;
+    case ExprKind::Index: t = index_expr(e); break;
+    case ExprKind::Cast: t = cast_expr(e); break;
+    case ExprKind::Tuple: t = tuple_expr(e, expected); break;
+    }
+    e.type = t;
+    return t;
+}
+
+TypeDesc Sema::name_expr(Expr& e) {
+    if (e.text == "PI" && !lookup_var("PI")) {
+        e.storage = Storage::Uniform;
+        return TypeDesc(BaseType::Float);
+    }
+    VarDecl* v = lookup_var(e.text);
+    if (!v) {
+        if (lookup_var(e.text, true))
+            diags_.error(e.loc, fmt::format("'{}' belongs to an enclosing scope; declare it 'extern {} {};' to use it "
+                                            "inside this function",
+                                            e.text, lookup_var(e.text, true)->type.element().name(), e.text));
+        else if (std::string hint = suggestion(e.text); !hint.empty())
+            diags_.error(e.loc, fmt::format("undeclared identifier '{}'; did you mean '{}'?", e.text, hint));
+        else
+            diags_.error(e.loc, fmt::format("undeclared identifier '{}'", e.text));
+        // Declare it quietly so that later uses do not repeat the message.
+        auto dummy = std::make_unique<VarDecl>();
+        dummy->name = e.text;
+        dummy->type = kErrorType;
+        dummy->loc = e.loc;
+        scopes_.back().vars.emplace(e.text, dummy.get());
+        unit_.globals.push_back(std::move(dummy));
+        return kErrorType;
+    }
+    VarDecl* target = v->extern_target ? v->extern_target : v;
+    e.var = v;
+    e.storage = v->storage;
+    if (target->kind == VarKind::Global) use_global(target, e.loc, false);
+    else if (ctx_.function && v->is_extern && v->storage == Storage::Varying) ctx_.function->intrinsically_varying = true;
+    return v->type;
+}
+
+TypeDesc Sema::unary_expr(Expr& e, TypeDesc expected) {
+    Expr& a = *e.args[0];
+    TypeDesc t = expr(a, e.op == '!' ? TypeDesc() : expected);
+    e.storage = a.storage;
+    if (is_error(t)) return t;
+    if (e.op == '!') {
+        if (!a.is_relation && !t.is_float()) {
+            diags_.error(e.loc, fmt::format("'!' needs a comparison, not a {}", t.name()));
+            return kErrorType;
+        }
+        e.is_relation = true;
+        return TypeDesc(BaseType::Float);
+    }
+    if (!(t.is_float() || t.is_triple() || t.is_matrix())) {
+        diags_.error(e.loc, fmt::format("unary '{}' cannot apply to a {}", e.op, t.name()));
+        return kErrorType;
+    }
+    return t;
+}
+
+TypeDesc Sema::binary_expr(Expr& e, TypeDesc expected) {
+    // Arithmetic passes the type that the context wants to its operands, so
+    // that `Ci = Cs * texture(name)` reads a color texture.
+    bool arithmetic = e.binop == BinOp::Add || e.binop == BinOp::Sub || e.binop == BinOp::Mul || e.binop == BinOp::Div;
+    TypeDesc want = arithmetic && !expected.is_matrix() ? expected : TypeDesc();
+    if (e.binop == BinOp::Dot || e.binop == BinOp::Cross) want = TypeDesc(BaseType::Vector);
+    TypeDesc a = expr(*e.args[0], want);
+    TypeDesc b = expr(*e.args[1], want);
+    e.storage = join(e.args[0]->storage, e.args[1]->storage);
+    if (is_error(a) || is_error(b)) return kErrorType;
+    TypeDesc r = binary_result(e, a, b);
+    if (is_error(r))
+        diags_.error(e.loc, fmt::format("operator '{}' cannot combine a {} and a {}", binop_spelling(e.binop), a.name(),
+                                        b.name()));
+    return r;
+}
+
+TypeDesc Sema::binary_result(Expr& e, TypeDesc a, TypeDesc b) {
+    if (a.is_array() || b.is_array()) return kErrorType;
+    const TypeDesc F(BaseType::Float);
+    switch (e.binop) {
+    case BinOp::And: case BinOp::Or:
+        e.is_relation = true;
+        if ((!e.args[0]->is_relation && !a.is_float()) || (!e.args[1]->is_relation && !b.is_float())) return kErrorType;
+        return F;
+    case BinOp::Lt: case BinOp::Le: case BinOp::Gt: case BinOp::Ge:
+        e.is_relation = true;
+        return a.is_float() && b.is_float() ? F : kErrorType;
+    case BinOp::Eq: case BinOp::Ne:
+        e.is_relation = true;
+        if (a.is_string() || b.is_string()) return a == b ? F : kErrorType;
+        if (a == b || (a.is_pointlike() && b.is_pointlike())) return F;
+        if (a.is_float() && (b.is_triple() || b.is_matrix())) return F;
+        if (b.is_float() && (a.is_triple() || a.is_matrix())) return F;
+        return kErrorType;
+    case BinOp::Dot:
+        if (a.is_pointlike() && b.is_pointlike()) return F;
+        if (a.is_color() && b.is_color()) return F;
+        return kErrorType;
+    case BinOp::Cross:
+        if (a.is_pointlike() && b.is_pointlike()) return a == b ? a : TypeDesc(BaseType::Vector);
+        return kErrorType;
+    case BinOp::Add: case BinOp::Sub: case BinOp::Mul: case BinOp::Div: break;
+    }
+    if (a.is_string() || b.is_string()) return kErrorType;
+    if (a.is_float() && b.is_float()) return F;
+    if (a.is_matrix() || b.is_matrix()) {
+        // m*m, m/m (times the inverse), and a float scaling a matrix; + and - of
+        // two matrices are an extension (Pixie's addmm/submm).
+        if (a.is_matrix() && b.is_matrix()) return a;
+        bool scale = (e.binop == BinOp::Mul) || (e.binop == BinOp::Div);
+        if (scale && (a.is_float() || b.is_float())) return TypeDesc(BaseType::Matrix);
+        return kErrorType;
+    }
+    if (a.is_float()) return b;
+    if (b.is_float()) return a;
+    if (a.is_color() || b.is_color()) return a == b ? a : kErrorType;
+    return pointlike_result(e.binop, a, b);
+}
+
+TypeDesc Sema::assign_expr(Expr& e) {
+    Expr& lhs = *e.args[0];
+    Expr& rhs = *e.args[1];
+    TypeDesc lt = expr(lhs);
+    VarDecl* target = check_lvalue(lhs, "assign to");
+    TypeDesc rt = expr(rhs, lt);
+    e.storage = rhs.storage;
+    if (is_error(lt) || is_error(rt)) return kErrorType;
+    if (lt.is_array() && lhs.kind != ExprKind::Index) {
+        diags_.error(e.loc, fmt::format("cannot assign whole arrays ('{}'); assign elements one at a time", lhs.text));
+        return kErrorType;
+    }
+    if (e.op != '=') {
+        Expr probe(ExprKind::Binary, e.loc);
+        probe.binop = e.op == '+' ? BinOp::Add : e.op == '-' ? BinOp::Sub : e.op == '*' ? BinOp::Mul : BinOp::Div;
+        probe.args.push_back(std::make_unique<Expr>(ExprKind::Number, e.loc));
+        probe.args.push_back(std::make_unique<Expr>(ExprKind::Number, e.loc));
+        TypeDesc r = binary_result(probe, lt, rt);
+        if (is_error(r) || !assignable(lt, r)) {
+            diags_.error(e.loc, fmt::format("operator '{}=' cannot combine a {} and a {}", e.op, lt.name(), rt.name()));
+            return kErrorType;
+        }
+    } else {
+        require_assignable(lt, rhs, lhs.kind == ExprKind::Name ? fmt::format("'{}'", lhs.text) : "an array element");
+    }
+    if (target) {
+        Storage st = rhs.storage;
+        if (lhs.kind == ExprKind::Index) st = join(st, lhs.args[1]->storage);
+        check_store(target, st, e.loc);
+    }
+    e.storage = join(e.storage, lhs.storage);
+    return lt;
+}
+
+void Sema::require_assignable(TypeDesc to, Expr& from, const std::string& what) {
+    if (is_error(to) || is_error(from.type)) return;
+    if (from.is_relation) {
+        if (to.is_float())
+            diags_.warning(from.loc, "a comparison used as a float (1 or 0) is an extension of RI 3.2");
+        else
+            diags_.error(from.loc, fmt::format("a comparison cannot be used as a {}", to.name()));
+        return;
+    }
+    if (!assignable(to, from.type))
+        diags_.error(from.loc, fmt::format("cannot assign a {} to {}, which is a {}", from.type.name(), what, to.name()));
+}
+
+// Storing a value of storage `st` into `target`: a varying value cannot go
+// into a uniform variable, nor any value under a varying condition that the
+// variable's declaration is outside of.
+void Sema::check_store(VarDecl* v, Storage st, SourceLoc loc) {
+    if (is_error(v->type) || v->storage != Storage::Uniform) return;
+    if (st == Storage::Varying) {
+        if (v->kind == VarKind::Param && v->output && !v->storage_written) {
+            // Compilers of the RI 3.2 era inferred this; accept it likewise.
+            diags_.warning(loc, fmt::format("output parameter '{}' has no storage class and is assigned a varying "
+                                            "value: it is made varying",
+                                            v->name));
+            v->storage = Storage::Varying;
+            return;
+        }
+        diags_.error(loc, fmt::format("cannot assign a varying value to uniform {} '{}'",
+                                      v->kind == VarKind::Param ? "parameter" : "variable", v->name));
+        return;
+    }
+    if (ctx_.varying > v->varying_depth && !(v->kind == VarKind::FunctionFormal && ctx_.function))
+        diags_.error(loc, fmt::format("cannot assign to uniform variable '{}' under a varying condition (declare it "
+                                      "varying, or assign it outside the condition)",
+                                      v->name));
+}
+
+VarDecl* Sema::check_lvalue(Expr& e, const char* what) {
+    Expr* base = &e;
+    if (e.kind == ExprKind::Index) base = e.args[0].get();
+    if (base->kind != ExprKind::Name) {
+        if (!is_error(e.type)) diags_.error(e.loc, fmt::format("cannot {} this expression; it is not a variable", what));
+        return nullptr;
+    }
+    VarDecl* v = base->var;
+    if (!v || is_error(v->type)) return nullptr;
+    VarDecl* target = v->extern_target ? v->extern_target : v;
+    if (target->kind == VarKind::Global) {
+        use_global(target, base->loc, true);
+    } else if (v->kind == VarKind::FunctionFormal) {
+        v->written = true;
+    }
+    return v;
+}
+
+TypeDesc Sema::ternary_expr(Expr& e, TypeDesc expected) {
+    check_condition(*e.args[0], "'?:'");
+    TypeDesc a = expr(*e.args[1], expected);
+    TypeDesc b = expr(*e.args[2], expected);
+    e.storage = join(e.args[0]->storage, join(e.args[1]->storage, e.args[2]->storage));
+    if (is_error(a) || is_error(b)) return kErrorType;
+    if (a == b) return a;
+    if (a.is_float() && !b.is_array() && !b.is_string()) return b;
+    if (b.is_float() && !a.is_array() && !a.is_string()) return a;
+    if (a.is_pointlike() && b.is_pointlike()) return a;
+    diags_.error(e.loc, fmt::format("the branches of '?:' are a {} and a {}", a.name(), b.name()));
+    return kErrorType;
+}
+
+TypeDesc Sema::index_expr(Expr& e) {
+    TypeDesc a = expr(*e.args[0]);
+    TypeDesc i = expr(*e.args[1], TypeDesc(BaseType::Float));
+    e.storage = join(e.args[0]->storage, e.args[1]->storage);
+    if (is_error(a) || is_error(i)) return kErrorType;
+    if (!i.is_float()) {
+        diags_.error(e.args[1]->loc, fmt::format("an array index must be a float, not a {}", i.name()));
+        return kErrorType;
+    }
+    if (!a.is_array()) {
+        diags_.error(e.loc, fmt::format("cannot index a {}: only arrays have elements (use xcomp/comp for components)",
+                                        a.name()));
+        return kErrorType;
+    }
+    const Expr& idx = *e.args[1];
+    if (idx.kind == ExprKind::Number && a.arraylen > 0 && (idx.number < 0 || idx.number >= a.arraylen))
+        diags_.error(idx.loc, fmt::format("index {} is out of range for an array of {}", idx.number, a.arraylen));
+    return a.element();
+}
+
+TypeDesc Sema::cast_expr(Expr& e) {
+    TypeDesc to = e.cast_type;
+    Expr& a = *e.args[0];
+    TypeDesc from = expr(a, to);
+    e.storage = a.storage;
+    if (is_error(from)) return to;
+    bool ok = from == to || (from.is_float() && (to.is_triple() || to.is_matrix())) ||
+              (from.is_triple() && to.is_triple());
+    if (!ok) diags_.error(e.loc, fmt::format("cannot cast a {} to {}", from.name(), to.name()));
+    if (a.is_relation && !to.is_float()) diags_.error(e.loc, "a comparison cannot be cast");
+    return to;
+}
+
+TypeDesc Sema::tuple_expr(Expr& e, TypeDesc expected) {
+    Storage st = Storage::Uniform;
+    for (auto& a : e.args) {
+        TypeDesc t = expr(*a, TypeDesc(BaseType::Float));
+        st = join(st, a->storage);
+        if (!is_error(t) && !t.is_float()) {
+            diags_.error(a->loc, fmt::format("the components of a {} must be floats, not {}",
+                                             e.args.size() == 16 ? "matrix" : "triple", t.name()));
+        }
+    }
+    e.storage = st;
+    if (e.args.size() == 16) return TypeDesc(BaseType::Matrix);
+    // A bare triple takes its type from the context, and is a point otherwise.
+    return expected.is_triple() ? expected : TypeDesc(BaseType::Point);
+}
+
+}  // namespace sheen

@@ -1,0 +1,99 @@
+// The semantic checker's state, shared by its files: sema.cpp (scopes,
+// declarations, statements), sema_expr.cpp (expressions) and sema_call.cpp
+// (calls and overload resolution). Not a public interface.
+#pragma once
+
+#include "ast.h"
+#include "globals.h"
+#include "registry.h"
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace sheen {
+
+// The type of an expression that already failed to check: operations on it
+// report nothing more, so that one mistake gives one message.
+inline constexpr TypeDesc kErrorType{BaseType::Void, -2};
+inline bool is_error(TypeDesc t) { return t == kErrorType; }
+
+// Can a value of type `from` be assigned to (or passed as) `to`?
+// Floats promote to triples and matrices; points, vectors and normals mix.
+bool assignable(TypeDesc to, TypeDesc from);
+
+class Sema {
+public:
+    Sema(TranslationUnit& unit, const BuiltinRegistry& builtins, Diagnostics& diags)
+        : unit_(unit), builtins_(builtins), diags_(diags) {}
+    bool run();
+
+private:
+    struct Scope {
+        std::unordered_map<std::string, VarDecl*> vars;
+        std::unordered_map<std::string, std::vector<FunctionDecl*>> functions;
+        bool barrier = false;  // a function body: enclosing variables are hidden
+    };
+    // What the statement being checked sits inside.
+    struct Context {
+        FunctionDecl* function = nullptr;  // innermost function being checked, if any
+        int loops = 0;                     // enclosing while/for loops in this function
+        int varying = 0;                   // enclosing varying conditions
+        int lighting = 0;                  // 1 inside illuminance, 2 inside illuminate/solar
+    };
+
+    TranslationUnit& unit_;
+    const BuiltinRegistry& builtins_;
+    Diagnostics& diags_;
+    std::vector<Scope> scopes_;
+    std::unordered_map<std::string, VarDecl*> globals_;
+    ShaderDecl* shader_ = nullptr;  // the shader being checked; null inside file-scope functions
+    Context ctx_;
+
+    // sema.cpp
+    void push_scope(bool barrier = false) { scopes_.push_back(Scope{{}, {}, barrier}); }
+    void pop_scope() { scopes_.pop_back(); }
+    void declare_var(VarDecl* v);
+    void declare_function(FunctionDecl* f);
+    VarDecl* lookup_var(const std::string& name, bool through_barriers = false);
+    VarDecl* global_var(const std::string& name);
+    std::vector<FunctionDecl*> lookup_functions(const std::string& name);
+    std::string suggestion(const std::string& name);
+    void check_shader(ShaderDecl& s);
+    void check_function(FunctionDecl& f);
+    void check_params(std::vector<VarDeclPtr>& params);
+    void check_var_decl(VarDecl& v);
+    void check_initializer(VarDecl& v);
+    void check_stmt(Stmt& s);
+    void check_block(Stmt& s, bool new_scope = true);
+    void check_condition(Expr& e, const char* what);
+    void check_lighting_stmt(Stmt& s);
+    void check_return(Stmt& s);
+    void use_global(VarDecl* g, SourceLoc loc, bool write);
+    void check_global_use(const FunctionDecl::GlobalUse& use, SourceLoc call_loc);
+    bool global_allowed(VarDecl* g, SourceLoc loc, bool write, bool in_lighting, SourceLoc call_loc);
+
+    // sema_expr.cpp
+    TypeDesc expr(Expr& e, TypeDesc expected = TypeDesc());
+    TypeDesc name_expr(Expr& e);
+    TypeDesc unary_expr(Expr& e, TypeDesc expected);
+    TypeDesc binary_expr(Expr& e, TypeDesc expected);
+    TypeDesc binary_result(Expr& e, TypeDesc a, TypeDesc b);
+    TypeDesc assign_expr(Expr& e);
+    TypeDesc ternary_expr(Expr& e, TypeDesc expected);
+    TypeDesc index_expr(Expr& e);
+    TypeDesc cast_expr(Expr& e);
+    TypeDesc tuple_expr(Expr& e, TypeDesc expected);
+    // Checks that e can be written and returns the variable written (null if not).
+    VarDecl* check_lvalue(Expr& e, const char* what);
+    void check_store(VarDecl* target, Storage value_storage, SourceLoc loc);
+    void require_assignable(TypeDesc to, Expr& from, const std::string& what);
+
+    // sema_call.cpp
+    TypeDesc call_expr(Expr& e, TypeDesc expected);
+    TypeDesc call_user(Expr& e, std::vector<FunctionDecl*>& candidates, TypeDesc expected);
+    TypeDesc call_builtin(Expr& e, const Builtin& b, TypeDesc expected);
+    void report_no_match(Expr& e, const std::vector<std::string>& prototypes);
+};
+
+}  // namespace sheen

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs what Sheen needs to build and test, from Debian's packages and
+# PyPI. Idempotent: on a machine that has everything it installs nothing
+# and does not even refresh the apt lists.
+set -euo pipefail
+
+debian_packages=(
+  build-essential cmake ninja-build pkg-config
+  libboost-wave-dev libboost-filesystem-dev   # the C preprocessor (Boost.Wave)
+  libcli11-dev libfmt-dev nlohmann-json3-dev  # command lines, formatting, JSON
+  libgtest-dev libbenchmark-dev               # unit tests, benchmarks
+  libhwy-dev libimath-dev                     # SIMD and vectorized math, vector types
+  libopenimageio-dev openimageio-tools libopencv-core-dev  # images and textures
+  clang libclang-rt-14-dev                    # libFuzzer for the fuzz harness
+  python3
+)
+python_packages=(pytest numpy)
+
+missing=()
+for p in "${debian_packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+py=${PYTHON:-python3}
+for p in "${python_packages[@]}"; do
+  "$py" -c "import $p" 2>/dev/null || "$py" -m pip install -q "$p"
+done

@@ -1,0 +1,12 @@
+/* fog: an atmosphere that blends surfaces exponentially into the
+ * background colour with the distance light travels through it. */
+volume
+fog(
+    float distance = 1;
+    color background = 0;)
+{
+    float d = 1 - exp(-length(I) / distance);
+
+    Ci = mix(Ci, background, d);
+    Oi = mix(Oi, color(1, 1, 1), d);
+}

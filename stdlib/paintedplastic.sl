@@ -1,0 +1,22 @@
+/* paintedplastic: plastic whose surface colour is multiplied by the
+ * texture map texturename, looked up at (s,t). */
+surface
+paintedplastic(
+    float Ka = 1;
+    float Kd = .5;
+    float Ks = .5;
+    float roughness = .1;
+    color specularcolor = 1;
+    string texturename = "";)
+{
+    normal Nf = faceforward(normalize(N), I);
+    vector V = -normalize(I);
+    color Ct = Cs;
+
+    if (texturename != "")
+        Ct *= color texture(texturename, s, t);
+
+    Oi = Os;
+    Ci = Os * (Ct * (Ka * ambient() + Kd * diffuse(Nf))
+               + specularcolor * Ks * specular(Nf, V, roughness));
+}

@@ -1,0 +1,12 @@
+# Every folder here with a `run` file is one test case (see runtest.py).
+file(GLOB case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/run)
+foreach(run ${case_files})
+  get_filename_component(dir ${run} DIRECTORY)
+  get_filename_component(name ${dir} NAME)
+  add_test(NAME testsuite.${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runtest.py ${dir}
+                   --bin $<TARGET_FILE_DIR:slc> --shared ${SHEEN_SHARED_DIR})
+endforeach()
+
+# The course-notes shaders of ../shared must compile, or fail as their table says.
+add_test(NAME seed-shaders COMMAND ${SHEEN_SHARED_DIR}/tools/check-seed-shaders $<TARGET_FILE:slc>)

@@ -1,0 +1,5 @@
+add_executable(slc slc.cpp)
+target_link_libraries(slc PRIVATE sheen_compiler CLI11::CLI11 fmt::fmt)
+
+add_executable(sltell sltell.cpp)
+target_link_libraries(sltell PRIVATE sheen_vm CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,0 +1,83 @@
+// slc: compiles shading-language source files to Sheen object files.
+#include "compile.h"
+
+#include <sheen/version.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+
+namespace {
+
+constexpr int kExitCompileError = 1;
+constexpr int kExitUsage = 2;
+
+bool write_file(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    return bool(out.flush());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"slc: compile RenderMan shading language to Sheen object files", "slc"};
+    std::vector<std::string> inputs;
+    std::string output;
+    sheen::CompileOptions options;
+    int opt_level = 1;
+    bool preprocess_only = false, no_warnings = false;
+    std::string warning_option;
+    app.add_option("files", inputs, "shader source files (.sl)")->required();
+    app.add_option("-o", output, "output file (only with one input); default <shadername>.slo");
+    app.add_option("-I", options.include_dirs, "add a directory to the #include search path");
+    app.add_option("-D", options.defines, "define a macro: NAME or NAME=VALUE");
+    app.add_option("-U", options.undefines, "undefine a macro");
+    app.add_option("-O", opt_level, "optimization level: 0, 1 or 2")->check(CLI::Range(0, 2));
+    app.add_flag("-E", preprocess_only, "print the preprocessed source and stop");
+    app.add_option("-W", warning_option, "-Werror: treat warnings as errors")->check(CLI::IsMember({"error"}));
+    app.add_flag("-w", no_warnings, "suppress warnings");
+    app.set_version_flag("--version", fmt::format("slc (Sheen) {}", SHEEN_VERSION_STRING));
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return kExitUsage;
+    }
+    if (!output.empty() && inputs.size() > 1) {
+        std::cerr << "slc: error: -o needs exactly one input file\n";
+        return kExitUsage;
+    }
+    options.optimize = opt_level;
+
+    int status = 0;
+    for (const std::string& input : inputs) {
+        sheen::SourceManager sources;
+        sheen::Diagnostics diags(sources, std::cerr);
+        diags.set_warnings_are_errors(warning_option == "error");
+        diags.set_warnings_suppressed(no_warnings);
+        if (preprocess_only) {
+            auto text = sheen::preprocess_only(input, options, diags);
+            if (text) std::cout << *text;
+            else status = kExitCompileError;
+            continue;
+        }
+        auto object = sheen::compile_file(input, options, diags);
+        if (!object) {
+            status = kExitCompileError;
+            continue;
+        }
+        std::string path = output.empty() ? object->name + ".slo" : output;
+        if (!write_file(path, sheen::write_object(*object))) {
+            std::cerr << fmt::format("slc: error: cannot write {}\n", path);
+            status = kExitCompileError;
+        }
+    }
+    return status;
+}
