@@ -12,6 +12,12 @@
 
 namespace sheen {
 
+// The type of something that already failed to check (an undeclared name,
+// a parameter written without a type): operations on it report nothing
+// more, so that one mistake gives one message.
+inline constexpr TypeDesc kErrorType{BaseType::Void, -2};
+inline bool is_error(TypeDesc t) { return t == kErrorType; }
+
 struct BuiltinSignature;
 struct FunctionDecl;
 struct VarDecl;
@@ -76,7 +82,6 @@ struct VarDecl {
     // Filled by sema: how many varying conditions enclose the declaration
     // (a uniform variable may not be assigned under more of them than that).
     int varying_depth = 0;
-    bool written = false;         // FunctionFormal: assigned in the body (a non-output formal then gets a copy)
 };
 using VarDeclPtr = std::unique_ptr<VarDecl>;
 

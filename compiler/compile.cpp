@@ -28,7 +28,10 @@ std::optional<ShaderObject> compile_preprocessed(const std::string& name, const 
     std::vector<Token> tokens = lex(text, file, diags);
     TranslationUnit unit = parse(tokens, diags);
     if (diags.too_many_errors()) return std::nullopt;
-    if (!analyze(unit, BuiltinRegistry::standard(), diags) || unit.shaders.empty()) return std::nullopt;
+    bool ok = analyze(unit, BuiltinRegistry::standard(), diags);
+    if (unit.shaders.empty() && diags.error_count() == 0)
+        diags.error({file, 0, 0}, "no shader in this file (expected surface, displacement, light, volume or imager)");
+    if (!ok || unit.shaders.empty()) return std::nullopt;
     ShaderObject obj = lower(*unit.shaders[0], diags);
     if (diags.error_count() > 0) return std::nullopt;
     return obj;
@@ -50,16 +53,18 @@ std::optional<std::string> preprocess_only(const std::string& path, const Compil
     return preprocess_file(path, preprocess_options(o), diags);
 }
 
+// Preprocessing errors stop the compile: what follows a missing header or a
+// broken directive would only be consequences of it.
 std::optional<ShaderObject> compile_file(const std::string& path, const CompileOptions& o, Diagnostics& diags) {
     std::optional<std::string> text = preprocess_file(path, preprocess_options(o), diags);
-    if (!text) return std::nullopt;
+    if (!text || diags.error_count() > 0) return std::nullopt;
     return compile_preprocessed(path, *text, diags);
 }
 
 std::optional<ShaderObject> compile_text(const std::string& name, const std::string& source, const CompileOptions& o,
                                          Diagnostics& diags) {
     std::optional<std::string> text = preprocess_text(name, source, preprocess_options(o), diags);
-    if (!text) return std::nullopt;
+    if (!text || diags.error_count() > 0) return std::nullopt;
     return compile_preprocessed(name, *text, diags);
 }
 

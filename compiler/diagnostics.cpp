@@ -1,6 +1,8 @@
 #include "diagnostics.h"
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace sheen {
@@ -52,7 +54,9 @@ void Diagnostics::report(Severity sev, SourceLoc loc, const std::string& message
     }
     // A note belongs to the diagnostic before it, and goes where that went.
     if (sev == Severity::Note && last_suppressed_) return;
-    if (sev != Severity::Note && !seen_.emplace(loc.file, loc.line, loc.col, message).second) {
+    bool repeated = sev != Severity::Note && !seen_.emplace(loc.file, loc.line, loc.col, message).second;
+    bool line_has_error = sev == Severity::Error && loc.file >= 0 && !lines_with_errors_.emplace(loc.file, loc.line).second;
+    if (repeated || line_has_error) {
         last_suppressed_ = true;
         return;
     }
@@ -61,7 +65,7 @@ void Diagnostics::report(Severity sev, SourceLoc loc, const std::string& message
         if (errors_ >= kMaxErrors) {
             last_suppressed_ = true;
             if (!limit_announced_) {
-                out_ << "error: too many errors, stopping\n";
+                print(Severity::Error, SourceLoc{}, "too many errors, stopping");
                 limit_announced_ = true;
             }
             return;
@@ -69,24 +73,48 @@ void Diagnostics::report(Severity sev, SourceLoc loc, const std::string& message
         ++errors_;
     }
     if (sev == Severity::Warning) ++warnings_;
+    print(sev, loc, message);
+}
 
+void Diagnostics::print(Severity sev, SourceLoc loc, const std::string& message) {
+    std::ostringstream out;
     const char* label = sev == Severity::Error ? "error" : sev == Severity::Warning ? "warning" : "note";
     if (loc.file >= 0) {
-        out_ << sources_.path(loc.file) << ':' << loc.line << ':';
-        if (loc.col > 0) out_ << loc.col << ':';
-        out_ << ' ';
+        out << sources_.path(loc.file) << ':';
+        if (loc.line > 0) out << loc.line << ':';
+        if (loc.line > 0 && loc.col > 0) out << loc.col << ':';
+        out << ' ';
     }
-    out_ << label << ": " << message << '\n';
+    out << label << ": " << message << '\n';
     std::string_view text = sources_.line(loc.file, loc.line);
     if (loc.file >= 0 && !text.empty()) {
-        out_ << text << '\n';
+        out << text << '\n';
         if (loc.col > 0) {
             std::string caret;
             // Keep tabs so that the caret lines up under the same column.
             for (int i = 0; i + 1 < loc.col && i < int(text.size()); ++i) caret += text[i] == '\t' ? '\t' : ' ';
-            out_ << caret << "^\n";
+            out << caret << "^\n";
         }
     }
+    if (!sorted_) {
+        out_ << out.str();
+        return;
+    }
+    if (sev == Severity::Note && !held_.empty()) held_.back().text += out.str();
+    else held_.push_back({loc, out.str()});
+}
+
+void Diagnostics::flush() {
+    // Files in the order they first appear, then lines and columns.
+    std::map<int, size_t> file_order;
+    for (const Held& h : held_) file_order.emplace(h.loc.file, file_order.size());
+    std::stable_sort(held_.begin(), held_.end(), [&](const Held& a, const Held& b) {
+        return std::make_tuple(file_order[a.loc.file], a.loc.line, a.loc.col) <
+               std::make_tuple(file_order[b.loc.file], b.loc.line, b.loc.col);
+    });
+    for (const Held& h : held_) out_ << h.text;
+    held_.clear();
+    out_.flush();
 }
 
 }  // namespace sheen

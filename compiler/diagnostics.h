@@ -45,15 +45,26 @@ private:
 
 enum class Severity { Note, Warning, Error };
 
+// Reports go to the stream at once, or, with set_sorted(true), are held
+// and printed by flush() (or on destruction) in source order, so that the
+// errors of every phase of the compiler read top to bottom. Only the first
+// error of a source line is kept: later ones on that line are most often
+// consequences of the first.
 class Diagnostics {
 public:
     Diagnostics(SourceManager& sources, std::ostream& out) : sources_(sources), out_(out) {}
+    ~Diagnostics() { flush(); }
+    Diagnostics(const Diagnostics&) = delete;
+    Diagnostics& operator=(const Diagnostics&) = delete;
 
     void error(SourceLoc loc, const std::string& message) { report(Severity::Error, loc, message); }
     void warning(SourceLoc loc, const std::string& message) { report(Severity::Warning, loc, message); }
     void note(SourceLoc loc, const std::string& message) { report(Severity::Note, loc, message); }
     void report(Severity, SourceLoc, const std::string& message);
 
+    void set_sorted(bool on) { sorted_ = on; }
+    // Prints what set_sorted held back.
+    void flush();
     void set_warnings_are_errors(bool on) { werror_ = on; }
     void set_warnings_suppressed(bool on) { no_warnings_ = on; }
     int error_count() const { return errors_; }
@@ -69,9 +80,16 @@ private:
     std::ostream& out_;
     int errors_ = 0, warnings_ = 0;
     bool werror_ = false, no_warnings_ = false, last_suppressed_ = false;
-    bool limit_announced_ = false;
+    bool limit_announced_ = false, sorted_ = false;
     // What was reported already: a construct checked twice says it once.
     std::set<std::tuple<int, int, int, std::string>> seen_;
+    std::set<std::pair<int, int>> lines_with_errors_;
+    struct Held {
+        SourceLoc loc;
+        std::string text;  // the formatted diagnostic with its notes
+    };
+    std::vector<Held> held_;
+    void print(Severity, SourceLoc, const std::string& message);
 };
 
 }  // namespace sheen

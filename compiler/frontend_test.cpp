@@ -57,7 +57,7 @@ TEST(Lexer, ReportsBadInputAndGoesOn) {
     std::ostringstream out;
     SourceManager sources;
     Diagnostics diags(sources, out);
-    std::string text = std::string("a \0 b \"open\n c", 14);
+    std::string text = std::string("a \0 b\n \"open\n c", 15);
     auto toks = lex(text, sources.add("t.sl", text), diags);
     EXPECT_EQ(diags.error_count(), 2);
     EXPECT_NE(out.str().find("unexpected character '\\x00'"), std::string::npos);
@@ -105,7 +105,7 @@ TEST(Sema, PointVectorAlgebra) {
 }
 
 TEST(Sema, StorageRules) {
-    Compiled bad("surface s() { uniform float u = 0; u = s; if (s > 0) u = 1; }");
+    Compiled bad("surface s() { uniform float u = 0;\n u = s;\n if (s > 0) u = 1; }");
     EXPECT_FALSE(bad.ok);
     EXPECT_NE(bad.messages.str().find("cannot assign a varying value to uniform variable 'u'"), std::string::npos);
     EXPECT_NE(bad.messages.str().find("under a varying condition"), std::string::npos);

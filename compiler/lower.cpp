@@ -28,6 +28,7 @@ public:
         for (auto& p : shader_.params) param(*p);
         obj_.main_begin = int(obj_.code.size());
         block(*shader_.body);
+        infer_storage();
         compute_needs();
         return std::move(obj_);
     }
@@ -58,11 +59,13 @@ private:
         return int(obj_.symbols.size()) - 1;
     }
 
-    int temp(TypeDesc type, Storage storage) {
+    // Temporaries start uniform; infer_storage() makes varying the ones that
+    // receive varying values or are written under varying control flow.
+    int temp(TypeDesc type) {
         Symbol s;
         s.name = fmt::format("$tmp{}", ++temps_);
         s.type = type;
-        s.storage = storage;
+        s.storage = Storage::Uniform;
         s.kind = SymbolKind::Temp;
         return add_symbol(std::move(s));
     }
@@ -92,13 +95,8 @@ private:
         return id;
     }
 
-    Storage storage_of(int sym) const { return obj_.symbols[sym].storage; }
+    bool is_varying(int sym) const { return obj_.symbols[sym].storage == Storage::Varying; }
     TypeDesc type_of(int sym) const { return obj_.symbols[sym].type; }
-    Storage join(std::initializer_list<int> syms) const {
-        for (int s : syms)
-            if (s != kNone && storage_of(s) == Storage::Varying) return Storage::Varying;
-        return Storage::Uniform;
-    }
 
     int global(const VarDecl* g) {
         if (auto it = globals_.find(g); it != globals_.end()) return it->second;
@@ -168,7 +166,7 @@ private:
         TypeDesc from = type_of(src);
         if (from == type || type.is_void()) return src;
         if (from.is_pointlike() && type.is_pointlike() && !type.is_array()) return src;
-        int t = temp(type, storage_of(src));
+        int t = temp(type);
         assign(t, src);
         return t;
     }
@@ -255,12 +253,10 @@ private:
     void loop(const Stmt& s) {
         if (s.init) expr(*s.init);
         loc_ = s.loc;
-        int cond = temp(TypeDesc(BaseType::Float), Storage::Uniform);
+        int cond = temp(TypeDesc(BaseType::Float));
         int op = emit("loop", {cond}, 0);
         obj_.code[op].jump[0] = here();
-        int c = expr(*s.expr);
-        obj_.symbols[cond].storage = storage_of(c);
-        assign(cond, c);
+        assign(cond, expr(*s.expr));
         obj_.code[op].jump[1] = here();
         stmt(*s.body[0]);
         obj_.code[op].jump[2] = here();
@@ -307,7 +303,7 @@ private:
         case ExprKind::Unary: {
             int a = expr(*e.args[0]);
             if (e.op == '+') return a;
-            int t = temp(e.type, storage_of(a));
+            int t = temp(e.type);
             emit(e.op == '-' ? "neg" : "not", {t, a}, 1u);
             return t;
         }
@@ -318,7 +314,7 @@ private:
         case ExprKind::Index: {
             int a = expr(*e.args[0]);
             int i = expr(*e.args[1]);
-            int t = temp(e.type, join({a, i}));
+            int t = temp(e.type);
             emit("aref", {t, a, i}, 1u);
             return t;
         }
@@ -338,7 +334,7 @@ private:
             a = convert_operand(a, e.type);
             b = convert_operand(b, e.type);
         }
-        int t = temp(e.type, join({a, b}));
+        int t = temp(e.type);
         emit(ops[int(e.binop)], {t, a, b}, 1u);
         return t;
     }
@@ -360,7 +356,7 @@ private:
             int rhs = expr(*e.args[1]);
             TypeDesc lt = type_of(cur);
             if (!lt.is_matrix()) rhs = convert_operand(rhs, lt);
-            value = temp(lt, join({cur, rhs}));
+            value = temp(lt);
             emit(ops.at(e.op), {value, cur, rhs}, 1u);
         }
         if (lhs.kind == ExprKind::Index) {
@@ -378,7 +374,7 @@ private:
     // c ? a : b runs only the branch each point takes.
     int ternary(const Expr& e) {
         int cond = expr(*e.args[0]);
-        int result = temp(e.type, Storage::Varying);
+        int result = temp(e.type);
         int op = emit("if", {cond});
         assign(result, convert(expr(*e.args[1]), e.type));
         obj_.code[op].jump[0] = here();
@@ -388,17 +384,13 @@ private:
     }
 
     int tuple(const Expr& e, TypeDesc type, const std::string& space) {
-        std::vector<int> args;
-        if (!space.empty()) args.push_back(const_string(space));
-        Storage st = Storage::Uniform;
-        for (auto& a : e.args) {
-            args.push_back(expr(*a));
-            if (storage_of(args.back()) == Storage::Varying) st = Storage::Varying;
-        }
         ConstValue folded;
         if (space.empty() && fold_constant(e, type, folded)) return const_floats(type, folded.floats);
-        int t = temp(type, st);
-        args.insert(args.begin(), t);
+        std::vector<int> args;
+        int t = temp(type);
+        args.push_back(t);
+        if (!space.empty()) args.push_back(const_string(space));
+        for (auto& a : e.args) args.push_back(expr(*a));
         emit("construct", args, 1u);
         return t;
     }
@@ -412,14 +404,14 @@ private:
         if (e.text.empty()) {
             if (type_of(v).is_triple() && to.is_triple() && type_of(v) != to) {
                 // A cast between triples keeps the numbers and changes the type.
-                int t = temp(to, storage_of(v));
+                int t = temp(to);
                 assign(t, v);
                 return t;
             }
             return convert(v, to);
         }
         v = convert(v, to);
-        int t = temp(to, storage_of(v));
+        int t = temp(to);
         if (to.is_matrix() || to.is_color() || type_of(v).is_float()) {
             emit("construct", {t, const_string(e.text), v}, 1u);
             return t;
@@ -436,9 +428,8 @@ private:
         std::vector<int> args;
         uint32_t written = 0;
         int result = kNone;
-        Storage st = sig.flags & kAlwaysVarying ? Storage::Varying : Storage::Uniform;
         if (!sig.result.is_void()) {
-            result = temp(sig.result, Storage::Uniform);
+            result = temp(sig.result);
             args.push_back(result);
             written |= 1u;
         }
@@ -456,15 +447,16 @@ private:
             }
             if (p && p->kind == ParamKind::Single && !p->output) v = convert(v, p->type);
             if (p && p->output) written |= 1u << args.size();
-            else if (storage_of(v) == Storage::Varying) st = Storage::Varying;
             args.push_back(v);
         }
         if (channel != kNone) {
             args.push_back(const_string("channel"));
             args.push_back(channel);
-            if (storage_of(channel) == Storage::Varying) st = Storage::Varying;
         }
-        if (result != kNone) obj_.symbols[result].storage = st;
+        // The checker knows which signatures give varying results from
+        // uniform arguments (random, lighting); infer_storage() does the rest.
+        if (result != kNone && e.storage == Storage::Varying && (sig.flags & kAlwaysVarying))
+            obj_.symbols[result].storage = Storage::Varying;
         emit(e.text, args, written);
         return result != kNone ? result : const_float(0);
     }
@@ -474,29 +466,17 @@ private:
     int inline_call(const Expr& e) {
         const FunctionDecl& f = *e.function;
         std::vector<int> actuals;
-        for (auto& a : e.args) actuals.push_back(e.args.empty() ? kNone : expr(*a));
+        for (auto& a : e.args) actuals.push_back(expr(*a));
         Frame frame;
         frame.function = &f;
-        Storage st = f.intrinsically_varying ? Storage::Varying : Storage::Uniform;
         for (size_t i = 0; i < f.formals.size(); ++i) {
             const VarDecl& formal = *f.formals[i];
             int a = actuals[i];
-            if (!formal.output && storage_of(a) == Storage::Varying) st = Storage::Varying;
-            if (formal.output) {
-                frame.vars[&formal] = a;  // array elements arrive as temps: copied back below
-            } else if (formal.written || type_of(a) != formal.type) {
-                TypeDesc t = formal.type.arraylen < 0 ? type_of(a) : formal.type;
-                Storage fs = formal.storage_written ? formal.storage : Storage::Varying;
-                int copy = temp(t, fs == Storage::Varying ? Storage::Varying : storage_of(a));
-                assign(copy, a);
-                frame.vars[&formal] = copy;
-            } else {
-                frame.vars[&formal] = a;
-            }
+            // A float passed for a triple formal is promoted into a copy;
+            // otherwise the formal is the argument itself.
+            frame.vars[&formal] = formal.output || formal.type.is_array() ? a : convert(a, formal.type);
         }
-        if (!f.result.is_void()) frame.result = temp(f.result, st == Storage::Varying || f.has_return ? Storage::Varying : st);
-        if (!f.result.is_void() && st == Storage::Uniform && !f.intrinsically_varying)
-            obj_.symbols[frame.result].storage = Storage::Uniform;
+        if (!f.result.is_void()) frame.result = temp(f.result);
         int result = frame.result;
         frames_.push_back(std::move(frame));
         int op = emit("functioncall", {const_string(f.name)});
@@ -517,10 +497,98 @@ private:
         return result != kNone ? result : const_float(0);
     }
 
+    // ---- storage ------------------------------------------------------------------
+
+    void infer_storage();
+    bool mark_written(size_t begin, size_t end, bool varying_control);
+    bool block_exits_early(size_t begin, size_t end, const char* op) const;
+
     // ---- what the shader needs ------------------------------------------------------
 
     void compute_needs();
 };
+
+bool Lowering::block_exits_early(size_t begin, size_t end, const char* op) const {
+    // An exit under a varying condition leaves the rest of the block to fewer points.
+    for (size_t i = begin; i < end; ++i) {
+        const Instruction& ins = obj_.code[i];
+        if (ins.op != "if" || !is_varying(ins.args[0])) continue;
+        for (size_t k = i + 1; k < size_t(ins.jump[1]); ++k)
+            if (obj_.code[k].op == op || (std::string_view(op) == "break" && obj_.code[k].op == "continue"))
+                return true;
+    }
+    return false;
+}
+
+// One pass over [begin, end): marks varying each temporary written with a
+// varying operand or under varying control. Returns whether anything changed.
+bool Lowering::mark_written(size_t begin, size_t end, bool varying_control) {
+    bool changed = false;
+    for (size_t pc = begin; pc < end;) {
+        const Instruction& ins = obj_.code[pc];
+        auto sub = [&](size_t b, size_t e, bool v) { changed |= mark_written(b, e, v); };
+        if (ins.op == "if") {
+            bool v = varying_control || is_varying(ins.args[0]);
+            sub(pc + 1, size_t(ins.jump[0]), v);
+            sub(size_t(ins.jump[0]), size_t(ins.jump[1]), v);
+            pc = size_t(ins.jump[1]);
+        } else if (ins.op == "loop") {
+            bool v = varying_control || is_varying(ins.args[0]) || block_exits_early(pc + 1, size_t(ins.jump[3]), "break");
+            sub(pc + 1, size_t(ins.jump[3]), v);
+            pc = size_t(ins.jump[3]);
+        } else if (ins.op == "functioncall") {
+            bool v = varying_control || block_exits_early(pc + 1, size_t(ins.jump[0]), "return");
+            sub(pc + 1, size_t(ins.jump[0]), v);
+            pc = size_t(ins.jump[0]);
+        } else if (ins.op == "illuminance" || ins.op == "illuminate" || ins.op == "solar" || ins.op == "gather") {
+            // The body runs for the points each light (or ray) reaches.
+            size_t stop = size_t(ins.op == "gather" ? ins.jump[1] : ins.jump[0]);
+            sub(pc + 1, stop, true);
+            pc = stop;
+        } else {
+            bool v = varying_control;
+            for (size_t i = 0; i < ins.args.size() && !v; ++i)
+                if (!ins.writes(i) && is_varying(ins.args[i])) v = true;
+            for (size_t i = 0; i < ins.args.size() && v; ++i) {
+                Symbol& sym = obj_.symbols[ins.args[i]];
+                if (ins.writes(i) && sym.kind == SymbolKind::Temp && sym.storage == Storage::Uniform) {
+                    sym.storage = Storage::Varying;
+                    changed = true;
+                }
+            }
+            ++pc;
+        }
+    }
+    return changed;
+}
+
+void Lowering::infer_storage() {
+    while (mark_written(0, obj_.code.size(), false)) {
+    }
+    // The checker rejects varying values stored into uniform variables in the
+    // source; an inlined function can still do it with the arguments of one
+    // call (an unqualified formal given a varying value).
+    const auto& reg = BuiltinRegistry::standard();
+    for (const Instruction& ins : obj_.code) {
+        bool varying_input = false;
+        for (size_t i = 0; i < ins.args.size(); ++i)
+            if (!ins.writes(i) && is_varying(ins.args[i])) varying_input = true;
+        const Builtin* b = reg.find(ins.op);
+        // Message passing converts at run time, and reports failure by its result.
+        if (!varying_input || (b && b->any_has(kQueriesHost))) continue;
+        for (size_t i = 0; i < ins.args.size(); ++i) {
+            const Symbol& sym = obj_.symbols[ins.args[i]];
+            if (ins.writes(i) && sym.kind != SymbolKind::Temp && sym.storage == Storage::Uniform) {
+                SourceLoc at{-1, ins.line, 0};
+                for (auto& [file, index] : file_index_)
+                    if (index == ins.file) at.file = file;
+                diags_.error(at, fmt::format("cannot assign a varying value to uniform variable '{}' (through a "
+                                             "function call with varying arguments)",
+                                             sym.name.substr(0, sym.name.find('@'))));
+            }
+        }
+    }
+}
 
 // Builtins that read globals without naming them, and which of their
 // arguments (or implicit globals) need derivatives.

@@ -203,17 +203,26 @@ private:
     void formals(std::vector<VarDeclPtr>& out, VarKind kind) {
         while (!at(Tok::RParen) && !at(Tok::End)) {
             try {
-                formal_group(out, kind);
+                bool separated = formal_group(out, kind);
+                if (accept(Tok::Semicolon) || separated) continue;
+                if (!at(Tok::RParen)) expected("';' or ')' after a formal");
             } catch (SyntaxError&) {
                 while (!at(Tok::RParen) && !at(Tok::Semicolon) && !at(Tok::End) && !at(Tok::LBrace)) advance();
                 if (at(Tok::LBrace)) return;
+                accept(Tok::Semicolon);
             }
-            if (accept(Tok::Semicolon)) continue;
-            if (!at(Tok::RParen)) expected("';' or ')' after a formal");
         }
     }
 
-    void formal_group(std::vector<VarDeclPtr>& out, VarKind kind) {
+    bool starts_formal(size_t k) const {
+        Tok t = ahead(k).kind;
+        return (is_type_keyword(t) && t != Tok::Void) || t == Tok::Output || t == Tok::Uniform || t == Tok::Varying;
+    }
+
+    // One group of formals sharing a type. Returns true when it ended at a
+    // `, type` that should have been `; type` (reported; the caller goes on
+    // with the next group as if the ';' were there).
+    bool formal_group(std::vector<VarDeclPtr>& out, VarKind kind) {
         bool output = false;
         if (accept(Tok::Output)) output = true;
         Storage storage = kind == VarKind::Param ? Storage::Uniform : Storage::Varying;
@@ -223,14 +232,16 @@ private:
             storage_written = true;
         }
         if (accept(Tok::Output)) output = true;
-        if (!is_type_keyword(cur().kind) || at(Tok::Void)) {
-            if (at(Tok::Identifier))
-                fail(fmt::format("{} '{}' declared without a type", kind == VarKind::Param ? "parameter" : "formal",
-                                 cur().text),
-                     cur().loc);
+        TypeDesc type = kErrorType;
+        if (is_type_keyword(cur().kind) && !at(Tok::Void)) {
+            type = TypeDesc(keyword_type(advance().kind));
+        } else if (at(Tok::Identifier)) {
+            // Declare it all the same, so that its uses say nothing more.
+            diags_.error(cur().loc, fmt::format("{} '{}' declared without a type",
+                                                kind == VarKind::Param ? "parameter" : "formal", cur().text));
+        } else {
             expected("a type");
         }
-        BaseType base = keyword_type(advance().kind);
         while (true) {
             auto v = std::make_unique<VarDecl>();
             v->kind = kind;
@@ -239,9 +250,9 @@ private:
             v->storage_written = storage_written;
             v->loc = cur().loc;
             v->name = expect_identifier("a parameter name");
-            v->type = TypeDesc(base);
+            v->type = type;
             v->level = function_level_;
-            if (accept(Tok::LBracket)) v->type.arraylen = array_length(kind != VarKind::Param);
+            if (accept(Tok::LBracket) && !is_error(type)) v->type.arraylen = array_length(kind != VarKind::Param);
             if (accept(Tok::Assign)) {
                 if (at(Tok::LBrace)) {
                     v->init = brace_list();
@@ -249,7 +260,13 @@ private:
                 } else v->init = expression();
             }
             out.push_back(std::move(v));
-            if (!accept(Tok::Comma)) break;
+            if (!at(Tok::Comma)) return false;
+            if (starts_formal(1)) {
+                diags_.error(cur().loc, "formals of different types are separated by ';', not ','");
+                advance();
+                return true;
+            }
+            advance();
         }
     }
 
@@ -323,7 +340,10 @@ private:
 
     bool starts_declaration() const {
         if (at(Tok::Extern) || at(Tok::Uniform) || at(Tok::Varying) || at(Tok::Output)) return true;
-        return is_type_keyword(cur().kind) && ahead(1).kind == Tok::Identifier;
+        // `float color = 1` is a declaration with a bad name, not a cast.
+        Tok next = ahead(1).kind;
+        return is_type_keyword(cur().kind) &&
+               (next == Tok::Identifier || (next >= Tok::Float && next <= Tok::Gather && next != Tok::LParen));
     }
 
     // `name ( ... ) {` at statement level is a nested function without a type.
@@ -401,6 +421,8 @@ private:
         auto s = std::make_unique<Stmt>(StmtKind::For, cur().loc);
         advance();
         expect(Tok::LParen);
+        if (starts_declaration())
+            fail("a for loop's initializer cannot declare a variable; declare it before the loop", cur().loc);
         if (!at(Tok::Semicolon)) s->init = expression();
         expect(Tok::Semicolon);
         if (!at(Tok::Semicolon)) s->expr = expression();
@@ -469,10 +491,18 @@ private:
             if (accept(Tok::LBracket)) v->type.arraylen = array_length(is_extern);
             if (accept(Tok::Assign)) {
                 if (is_extern) fail("an extern declaration cannot have an initializer", v->loc);
-                if (at(Tok::LBrace)) {
-                    v->init = brace_list();
-                    v->init_is_list = true;
-                } else v->init = expression();
+                try {
+                    if (at(Tok::LBrace)) {
+                        v->init = brace_list();
+                        v->init_is_list = true;
+                    } else v->init = expression();
+                } catch (SyntaxError&) {
+                    // Keep the variable, so that its uses say nothing more.
+                    v->type = kErrorType;
+                    s->decls.push_back(std::move(v));
+                    skip_to_declaration_end();
+                    return s;
+                }
             }
             s->decls.push_back(std::move(v));
             if (!accept(Tok::Comma)) break;
@@ -480,6 +510,20 @@ private:
         if (!at(Tok::Semicolon)) expected("';' after the declaration");
         advance();
         return s;
+    }
+
+    // After a broken initializer: past the ';' that ends the declaration.
+    void skip_to_declaration_end() {
+        int depth = 0;
+        while (!at(Tok::End)) {
+            if (at(Tok::LParen) || at(Tok::LBrace)) ++depth;
+            if ((at(Tok::RParen) || at(Tok::RBrace)) && --depth < 0) return;
+            if (at(Tok::Semicolon) && depth <= 0) {
+                advance();
+                return;
+            }
+            advance();
+        }
     }
 
     // ---- expressions -------------------------------------------------------

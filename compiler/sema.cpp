@@ -52,8 +52,6 @@ bool Sema::run() {
     }
     define_functions_up_to(unit_.file_functions.size());
     pop_scope();
-    if (unit_.shaders.empty() && diags_.error_count() == 0)
-        diags_.error(SourceLoc{}, "no shader in this file (expected surface, displacement, light, volume or imager)");
     if (unit_.shaders.size() > 1)
         diags_.error(unit_.shaders[1]->loc, fmt::format("a file may define only one shader; '{}' was defined first",
                                                          unit_.shaders[0]->name));
@@ -72,7 +70,19 @@ void Sema::declare_var(VarDecl* v) {
     s.vars.emplace(v->name, v);
 }
 
-void Sema::declare_function(FunctionDecl* f) { scopes_.back().functions[f->name].push_back(f); }
+void Sema::declare_function(FunctionDecl* f) {
+    auto& same_name = scopes_.back().functions[f->name];
+    for (FunctionDecl* g : same_name) {
+        bool same = g->result == f->result && g->formals.size() == f->formals.size();
+        for (size_t i = 0; same && i < f->formals.size(); ++i) same = g->formals[i]->type == f->formals[i]->type;
+        if (same) {
+            diags_.error(f->loc, fmt::format("redefinition of function '{}' with the same formals and result", f->name));
+            diags_.note(g->loc, "the earlier definition is here");
+            return;
+        }
+    }
+    same_name.push_back(f);
+}
 
 VarDecl* Sema::lookup_var(const std::string& name, bool through_barriers) {
     for (size_t i = scopes_.size(); i-- > 0;) {
@@ -133,14 +143,14 @@ std::string Sema::suggestion(const std::string& name) {
 
 // ---- globals -----------------------------------------------------------------
 
-void Sema::use_global(VarDecl* g, SourceLoc loc, bool write) {
+bool Sema::use_global(VarDecl* g, SourceLoc loc, bool write) {
     if (ctx_.function) {
         // Whether this is allowed depends on the shader that calls the function.
         ctx_.function->global_uses.push_back({g, loc, write, ctx_.lighting == 0});
         if (!write && g->storage == Storage::Varying) ctx_.function->intrinsically_varying = true;
-        return;
+        return true;
     }
-    global_allowed(g, loc, write, ctx_.lighting != 0, SourceLoc{});
+    return global_allowed(g, loc, write, ctx_.lighting != 0, SourceLoc{});
 }
 
 void Sema::check_global_use(const FunctionDecl::GlobalUse& use, SourceLoc call_loc) {
@@ -281,6 +291,10 @@ void Sema::check_condition(Expr& e, const char* what) {
     if (is_error(t)) return;
     if (!e.is_relation && !t.is_float())
         diags_.error(e.loc, fmt::format("the condition of {} must be a comparison, not a {}", what, t.name()));
+    else if (!e.is_relation)
+        diags_.warning(e.loc, fmt::format("the condition of {} is a float, not a comparison: non-zero counts as true "
+                                          "(an extension of RI 3.2)",
+                                          what));
 }
 
 void Sema::check_stmt(Stmt& s) {

@@ -102,6 +102,8 @@ TypeDesc Sema::binary_expr(Expr& e, TypeDesc expected) {
     e.storage = join(e.args[0]->storage, e.args[1]->storage);
     if (is_error(a) || is_error(b)) return kErrorType;
     TypeDesc r = binary_result(e, a, b);
+    if (arithmetic && (e.args[0]->is_relation || e.args[1]->is_relation))
+        diags_.warning(e.loc, "a comparison used as a float (1 or 0) is an extension of RI 3.2");
     if (is_error(r))
         diags_.error(e.loc, fmt::format("operator '{}' cannot combine a {} and a {}", binop_spelling(e.binop), a.name(),
                                         b.name()));
@@ -226,16 +228,18 @@ VarDecl* Sema::check_lvalue(Expr& e, const char* what) {
     Expr* base = &e;
     if (e.kind == ExprKind::Index) base = e.args[0].get();
     if (base->kind != ExprKind::Name) {
-        if (!is_error(e.type)) diags_.error(e.loc, fmt::format("cannot {} this expression; it is not a variable", what));
+        if (!is_error(e.type)) diags_.error(e.loc, fmt::format("cannot {} an expression that is not a variable", what));
         return nullptr;
     }
     VarDecl* v = base->var;
     if (!v || is_error(v->type)) return nullptr;
     VarDecl* target = v->extern_target ? v->extern_target : v;
-    if (target->kind == VarKind::Global) {
-        use_global(target, base->loc, true);
-    } else if (v->kind == VarKind::FunctionFormal) {
-        v->written = true;
+    if (target->kind == VarKind::Global) return use_global(target, base->loc, true) ? v : nullptr;
+    // RI 3.2 sections 14.1 and 14.2: parameters and formals are read-only unless declared output.
+    if ((target->kind == VarKind::Param || target->kind == VarKind::FunctionFormal) && !target->output) {
+        diags_.error(base->loc, fmt::format("{} '{}' is read-only; declare it 'output' to write it",
+                                            target->kind == VarKind::Param ? "parameter" : "formal", target->name));
+        return nullptr;
     }
     return v;
 }

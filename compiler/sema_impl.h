@@ -13,11 +13,6 @@
 
 namespace sheen {
 
-// The type of an expression that already failed to check: operations on it
-// report nothing more, so that one mistake gives one message.
-inline constexpr TypeDesc kErrorType{BaseType::Void, -2};
-inline bool is_error(TypeDesc t) { return t == kErrorType; }
-
 // Can a value of type `from` be assigned to (or passed as) `to`?
 // Floats promote to triples and matrices; points, vectors and normals mix.
 bool assignable(TypeDesc to, TypeDesc from);
@@ -69,7 +64,7 @@ private:
     void check_condition(Expr& e, const char* what);
     void check_lighting_stmt(Stmt& s);
     void check_return(Stmt& s);
-    void use_global(VarDecl* g, SourceLoc loc, bool write);
+    bool use_global(VarDecl* g, SourceLoc loc, bool write);
     void check_global_use(const FunctionDecl::GlobalUse& use, SourceLoc call_loc);
     bool global_allowed(VarDecl* g, SourceLoc loc, bool write, bool in_lighting, SourceLoc call_loc);
 

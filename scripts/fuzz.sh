@@ -7,8 +7,9 @@
 #
 # The corpora grow in fuzz/corpus/{frontend,object} (git-ignored) and are
 # reused by the next run. Crashing inputs land in fuzz/crashers/ as libFuzzer
-# names them (crash-<sha1>, timeout-..., oom-...); the script exits non-zero
-# when either fuzzer found one. Set JOBS to build with more than one job.
+# names them (crash-<sha1>, timeout-..., oom-...; git-ignored until renamed
+# after triage); the script exits non-zero when either fuzzer found one.
+# Set JOBS to build with more than one job.
 set -euo pipefail
 
 seconds=${1:?usage: scripts/fuzz.sh SECONDS}
@@ -49,13 +50,21 @@ copy_seeds "$seeds/object" seed "$fuzz"/corpus-seed/*.slo
 copy_seeds "$seeds/object" stdlib "$build"/shaders/*.slo
 
 export UBSAN_OPTIONS=print_stacktrace=1
-options=(-max_len=4096 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$fuzz/crashers/")
-status=0
+# In fork mode a crash ends only the job that found it: without it, one
+# known bug (or a seed that trips one) would end every session in its first
+# second. Running an artifact (build-fuzz/bin/frontend_fuzz FILE) shows its stack.
+options=(-max_len=4096 -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$fuzz/crashers/"
+         -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
+# Fork mode exits 0 even after ignored crashes, so look for new artifacts.
+started=$(mktemp)
+trap 'rm -f "$started"' EXIT
 "$build/bin/frontend_fuzz" "${options[@]}" -max_total_time="$seconds" -dict="$fuzz/rsl.dict" \
-    "$fuzz/corpus/frontend" "$seeds/frontend" || status=1
+    "$fuzz/corpus/frontend" "$seeds/frontend" || true
 "$build/bin/object_fuzz" "${options[@]}" -max_total_time=$((seconds / 4 > 0 ? seconds / 4 : 1)) \
-    -dict="$fuzz/object.dict" "$fuzz/corpus/object" "$seeds/object" || status=1
-if ((status != 0)); then
-    echo "fuzz.sh: a fuzzer found a bug; see fuzz/crashers/" >&2
+    -dict="$fuzz/object.dict" "$fuzz/corpus/object" "$seeds/object" || true
+found=$(find "$fuzz/crashers" -maxdepth 1 -type f -newer "$started")
+if [[ -n $found ]]; then
+    echo "fuzz.sh: the fuzzers found bugs; reproduce one with build-fuzz/bin/frontend_fuzz FILE (or object_fuzz):" >&2
+    echo "$found" >&2
+    exit 1
 fi
-exit $status

@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 
@@ -58,14 +60,20 @@ int main(int argc, char** argv) {
 
     int status = 0;
     for (const std::string& input : inputs) {
+        if (std::ifstream probe(input); !probe) {
+            std::cerr << fmt::format("slc: error: cannot open '{}': {}\n", input, std::strerror(errno));
+            status = kExitCompileError;
+            continue;
+        }
         sheen::SourceManager sources;
         sheen::Diagnostics diags(sources, std::cerr);
+        diags.set_sorted(true);
         diags.set_warnings_are_errors(warning_option == "error");
         diags.set_warnings_suppressed(no_warnings);
         if (preprocess_only) {
             auto text = sheen::preprocess_only(input, options, diags);
             if (text) std::cout << *text;
-            else status = kExitCompileError;
+            if (!text || diags.error_count() > 0) status = kExitCompileError;
             continue;
         }
         auto object = sheen::compile_file(input, options, diags);

@@ -1,0 +1,102 @@
+// The interface between the interpreter and the built-in functions' grid
+// kernels. A kernel runs one instruction over every active point of a grid
+// (or once, when all its operands are uniform). Kernels are registered by
+// op name and operand types (kernel_table.h) and looked up once, when an
+// instance is prepared, never per point.
+#pragma once
+
+#include <sheen/typedesc.h>
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace sheen {
+
+struct Instruction;
+
+// Interned strings: equal strings share one address, so comparing two is
+// comparing pointers. Never null; the empty string is intern("").
+using ustring = const std::string*;
+ustring intern(std::string_view);
+
+enum class MathMode : uint8_t {
+    Precise,  // libm-grade results
+    Fast,     // vectorized approximations, within the bounds docs/numerics.md publishes
+};
+
+// The points an instruction runs for.
+struct Mask {
+    const uint8_t* bits = nullptr;  // bits[i] != 0: point i is active; nullptr: all are
+    int npoints = 0;
+    bool all() const { return bits == nullptr; }
+    bool on(int i) const { return bits == nullptr || bits[i] != 0; }
+};
+
+// One operand as a kernel sees it. Float-based values are stored as planes,
+// one per component: component c of array element e of point i is at
+// f[(e * comps + c) * npoints + i] when varying and at f[e * comps + c] when
+// uniform. Strings likewise, one ustring per element (and point).
+struct Arg {
+    TypeDesc type;
+    bool varying = false;
+    int comps = 0;     // floats per element: 1, 3 or 16 (0 for strings)
+    int elements = 1;  // the array length, 1 for a non-array
+    int npoints = 1;   // points per plane (1 when uniform)
+    float* f = nullptr;
+    ustring* s = nullptr;
+
+    // The plane (or, uniform, the single value) of one component.
+    float* plane(int c, int e = 0) const { return f + size_t(e * comps + c) * size_t(npoints); }
+    float& at(int c, int i, int e = 0) const { return plane(c, e)[varying ? i : 0]; }
+    ustring& str(int i, int e = 0) const { return s[size_t(e) * size_t(npoints) + size_t(varying ? i : 0)]; }
+};
+
+// The shape of the grid being shaded, for kernels that look at neighbours.
+struct GridShape {
+    int nu = 1, nv = 1;     // nu * nv == npoints when the grid has topology
+    bool topology = false;  // false: a flat batch of points with no neighbours
+};
+
+struct KernelContext;
+
+// What kernels may ask of the interpreter and its host.
+class KernelServices {
+public:
+    virtual ~KernelServices() = default;
+    // Reports a run-time error at the instruction's source line; the points'
+    // results are then whatever the kernel left (it must leave them defined).
+    virtual void error(const KernelContext&, const std::string& message) = 0;
+    // printf's output, already formatted, once per active point in point order.
+    virtual void print(const std::string& text) = 0;
+    // The matrix taking points from `from` to `to` (named coordinate systems:
+    // "current", "world", "object", "shader", "camera", "screen", "raster",
+    // "NDC" and the host's own). Row-major, points are row vectors (p' = p * M).
+    // Returns false when a name is unknown.
+    virtual bool space_matrix(ustring from, ustring to, float m[16]) = 0;
+    // depth(): the camera-space z of the near and far clipping planes.
+    virtual void clipping(float& near, float& far) = 0;
+    // A global variable's value (du, dv, u, v, P, ...) or nullptr when the
+    // host bound none; for derivatives and implicit arguments.
+    virtual const Arg* global(std::string_view name) = 0;
+    // A new uniform random number in [0, 1) per call (random()).
+    virtual float random01() = 0;
+};
+
+struct KernelContext {
+    Arg* args = nullptr;  // operands in instruction order; the result first when there is one
+    int nargs = 0;
+    Mask mask;
+    GridShape grid;
+    MathMode math = MathMode::Precise;
+    KernelServices* services = nullptr;
+    const Instruction* ins = nullptr;  // for messages
+
+    Arg& arg(int i) const { return args[i]; }
+    int npoints() const { return mask.npoints; }
+    void error(const std::string& message) const { services->error(*this, message); }
+};
+
+using Kernel = void (*)(KernelContext&);
+
+}  // namespace sheen

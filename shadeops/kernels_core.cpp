@@ -1,0 +1,345 @@
+// The operators of the language and the instructions the compiler emits for
+// them: assign, construct, array element access, arithmetic, comparison,
+// logic. These are the hottest kernels: each is a plain loop over component
+// planes, with the uniform/varying shape of its operands chosen once per
+// call, never per point.
+#include "kernel_table.h"
+#include "matrix_math.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace sheen {
+
+namespace {
+
+// r[i] = f(a[i], b[i]) over one component plane, for every combination of
+// varying and uniform inputs, all points or only the masked ones.
+template <bool AV, bool BV, bool All, class F>
+void plane2(float* __restrict r, const float* __restrict a, const float* __restrict b, const uint8_t* m, int n, F f) {
+    for (int i = 0; i < n; ++i) {
+        float x = f(AV ? a[i] : a[0], BV ? b[i] : b[0]);
+        if constexpr (All) r[i] = x;
+        else r[i] = m[i] ? x : r[i];
+    }
+}
+
+template <bool All, class F>
+void plane2_dispatch(float* r, const float* a, bool av, const float* b, bool bv, const uint8_t* m, int n, F f) {
+    if (av && bv) plane2<true, true, All>(r, a, b, m, n, f);
+    else if (av) plane2<true, false, All>(r, a, b, m, n, f);
+    else if (bv) plane2<false, true, All>(r, a, b, m, n, f);
+    else plane2<false, false, All>(r, a, b, m, n, f);
+}
+
+// result = f(a, b) component by component; an operand with one component
+// applies to every component of the result.
+template <class F>
+void componentwise2(KernelContext& ctx, const Arg& r, const Arg& a, const Arg& b, F f) {
+    for (int c = 0; c < r.comps; ++c) {
+        float* rp = r.plane(c);
+        const float* ap = a.plane(a.comps == 1 ? 0 : c);
+        const float* bp = b.plane(b.comps == 1 ? 0 : c);
+        if (!r.varying) rp[0] = f(ap[0], bp[0]);
+        else if (ctx.mask.all()) plane2_dispatch<true>(rp, ap, a.varying, bp, b.varying, nullptr, ctx.npoints(), f);
+        else plane2_dispatch<false>(rp, ap, a.varying, bp, b.varying, ctx.mask.bits, ctx.npoints(), f);
+    }
+}
+
+template <class F>
+void componentwise1(KernelContext& ctx, const Arg& r, const Arg& a, F f) {
+    // A unary operation is a binary one whose second operand is ignored.
+    componentwise2(ctx, r, a, a, [f](float x, float) { return f(x); });
+}
+
+// Division by zero gives 0 rather than an infinity or a NaN (docs/numerics/core.md).
+inline float safe_div(float x, float y) { return y != 0.f ? x / y : 0.f; }
+
+struct Add { float operator()(float x, float y) const { return x + y; } };
+struct Sub { float operator()(float x, float y) const { return x - y; } };
+struct Mul { float operator()(float x, float y) const { return x * y; } };
+struct Div { float operator()(float x, float y) const { return safe_div(x, y); } };
+
+template <class F>
+void binary_kernel(KernelContext& ctx) { componentwise2(ctx, ctx.arg(0), ctx.arg(1), ctx.arg(2), F{}); }
+
+void neg(KernelContext& ctx) { componentwise1(ctx, ctx.arg(0), ctx.arg(1), [](float x) { return -x; }); }
+void assign(KernelContext& ctx) { componentwise1(ctx, ctx.arg(0), ctx.arg(1), [](float x) { return x; }); }
+
+// ---- per point, for the operations that mix components -------------------------------
+
+// Calls f(i) for every point the result is written at: once (i = 0) when
+// the result is uniform, else each active point.
+template <class F>
+void for_points(KernelContext& ctx, const Arg& r, F f) {
+    if (!r.varying) return f(0);
+    int n = ctx.npoints();
+    if (ctx.mask.all()) {
+        for (int i = 0; i < n; ++i) f(i);
+    } else {
+        for (int i = 0; i < n; ++i)
+            if (ctx.mask.bits[i]) f(i);
+    }
+}
+
+void load(const Arg& a, int i, float* out, int e = 0) {
+    for (int c = 0; c < a.comps; ++c) out[c] = a.at(c, i, e);
+}
+void store(const Arg& a, int i, const float* v, int e = 0) {
+    for (int c = 0; c < a.comps; ++c) a.at(c, i, e) = v[c];
+}
+
+void dot(KernelContext& ctx) {
+    const Arg &r = ctx.arg(0), &a = ctx.arg(1), &b = ctx.arg(2);
+    float* rp = r.plane(0);
+    for_points(ctx, r, [&](int i) { rp[i] = a.at(0, i) * b.at(0, i) + a.at(1, i) * b.at(1, i) + a.at(2, i) * b.at(2, i); });
+}
+
+void cross(KernelContext& ctx) {
+    const Arg &r = ctx.arg(0), &a = ctx.arg(1), &b = ctx.arg(2);
+    for_points(ctx, r, [&](int i) {
+        float x[3], y[3];
+        load(a, i, x);
+        load(b, i, y);
+        float v[3] = {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+        store(r, i, v);
+    });
+}
+
+// ---- matrices ----------------------------------------------------------------------
+
+// r = f(matrix or float a, matrix or float b) per point.
+template <class F>
+void matrix_binary(KernelContext& ctx, F f) {
+    const Arg &r = ctx.arg(0), &a = ctx.arg(1), &b = ctx.arg(2);
+    for_points(ctx, r, [&](int i) {
+        float x[16] = {}, y[16] = {}, out[16];
+        load(a, i, x);
+        load(b, i, y);
+        f(x, a.comps, y, b.comps, out);
+        store(r, i, out);
+    });
+}
+
+void scale_matrix(const float* m, float s, float* out) {
+    for (int k = 0; k < 16; ++k) out[k] = m[k] * s;
+}
+
+void matrix_mul(KernelContext& ctx) {
+    matrix_binary(ctx, [](const float* x, int nx, const float* y, int ny, float* out) {
+        if (nx == 16 && ny == 16) matrix_math::multiply(x, y, out);
+        else if (nx == 16) scale_matrix(x, y[0], out);
+        else scale_matrix(y, x[0], out);
+    });
+}
+
+// m1 / m2 is m1 times the inverse of m2; 1 / m is the inverse.
+void matrix_div(KernelContext& ctx) {
+    matrix_binary(ctx, [](const float* x, int nx, const float* y, int ny, float* out) {
+        if (ny == 1) return scale_matrix(x, safe_div(1.f, y[0]), out);
+        float inv[16];
+        matrix_math::inverse(y, inv);
+        if (nx == 16) matrix_math::multiply(x, inv, out);
+        else scale_matrix(inv, x[0], out);
+    });
+}
+
+// A float assigned to a matrix is that multiple of the identity.
+void assign_float_to_matrix(KernelContext& ctx) {
+    const Arg &r = ctx.arg(0), &a = ctx.arg(1);
+    for_points(ctx, r, [&](int i) {
+        float m[16] = {};
+        for (int k = 0; k < 4; ++k) m[k * 5] = a.at(0, i);
+        store(r, i, m);
+    });
+}
+
+void assign_string(KernelContext& ctx) {
+    const Arg &r = ctx.arg(0), &a = ctx.arg(1);
+    for_points(ctx, r, [&](int i) { r.str(i) = a.str(i); });
+}
+
+// ---- comparison and logic ------------------------------------------------------------
+
+// The comparison of two values of any float-based type: componentwise, a
+// one-component operand standing for every component.
+template <bool Equal>
+void equality(KernelContext& ctx) {
+    const Arg &r = ctx.arg(0), &a = ctx.arg(1), &b = ctx.arg(2);
+    int comps = std::max(a.comps, b.comps);
+    for_points(ctx, r, [&](int i) {
+        bool same = true;
+        for (int c = 0; c < comps; ++c) same = same && a.at(a.comps == 1 ? 0 : c, i) == b.at(b.comps == 1 ? 0 : c, i);
+        r.at(0, i) = same == Equal ? 1.f : 0.f;
+    });
+}
+
+template <bool Equal>
+void string_equality(KernelContext& ctx) {
+    const Arg &r = ctx.arg(0), &a = ctx.arg(1), &b = ctx.arg(2);
+    for_points(ctx, r, [&](int i) { r.at(0, i) = (a.str(i) == b.str(i)) == Equal ? 1.f : 0.f; });
+}
+
+template <class Cmp>
+void compare(KernelContext& ctx) {
+    componentwise2(ctx, ctx.arg(0), ctx.arg(1), ctx.arg(2), [](float x, float y) { return Cmp{}(x, y) ? 1.f : 0.f; });
+}
+
+void logical_and(KernelContext& ctx) {
+    componentwise2(ctx, ctx.arg(0), ctx.arg(1), ctx.arg(2),
+                   [](float x, float y) { return x != 0.f && y != 0.f ? 1.f : 0.f; });
+}
+void logical_or(KernelContext& ctx) {
+    componentwise2(ctx, ctx.arg(0), ctx.arg(1), ctx.arg(2),
+                   [](float x, float y) { return x != 0.f || y != 0.f ? 1.f : 0.f; });
+}
+void logical_not(KernelContext& ctx) {
+    componentwise1(ctx, ctx.arg(0), ctx.arg(1), [](float x) { return x == 0.f ? 1.f : 0.f; });
+}
+
+// ---- construction --------------------------------------------------------------------
+
+// construct r (f, f, f) or a matrix from 16 floats.
+void construct(KernelContext& ctx) {
+    const Arg& r = ctx.arg(0);
+    for (int c = 0; c < r.comps; ++c) {
+        const Arg& src = ctx.arg(1 + c);
+        float* rp = r.plane(c);
+        const float* sp = src.plane(0);
+        for_points(ctx, r, [&](int i) { rp[i] = sp[src.varying ? i : 0]; });
+    }
+}
+
+// construct r "space" (components...) or r "space" value: the value is
+// given in a named coordinate system (or color space) and converted to
+// "current" (rgb). A matrix gets the current-to-space matrix prepended.
+void construct_in_space(KernelContext& ctx) {
+    const Arg &r = ctx.arg(0), &space = ctx.arg(1);
+    bool from_components = ctx.nargs == 2 + r.comps;
+    auto value_at = [&](int i, float* v) {
+        if (from_components)
+            for (int c = 0; c < r.comps; ++c) v[c] = ctx.arg(2 + c).at(0, i);
+        else load(ctx.arg(2), i, v);
+    };
+    ustring current = intern("current");
+    float m[16], inv[16];
+    ustring last = nullptr;
+    bool known = true;
+    for_points(ctx, r, [&](int i) {
+        float v[16];
+        value_at(i, v);
+        ustring s = space.str(i);
+        if (r.type.base == BaseType::Color) {
+            if (!matrix_math::color_from_space(s, v, v) && s != last) ctx.error(fmt::format("unknown color space '{}'", *s));
+            last = s;
+            return store(r, i, v);
+        }
+        if (s != last) {
+            last = s;
+            known = r.type.is_matrix() ? ctx.services->space_matrix(current, s, m)
+                                       : ctx.services->space_matrix(s, current, m);
+            if (!known) ctx.error(fmt::format("unknown coordinate system '{}'", *s));
+            if (r.type.base == BaseType::Normal) matrix_math::inverse(m, inv);
+        }
+        if (!known) return store(r, i, v);
+        switch (r.type.base) {
+        case BaseType::Point: matrix_math::transform_point(m, v, v); break;
+        case BaseType::Vector: matrix_math::transform_vector(m, v, v); break;
+        case BaseType::Normal: matrix_math::transform_normal(inv, v, v); break;
+        case BaseType::Matrix: {
+            float scaled[16] = {};
+            if (!from_components && ctx.arg(2).comps == 1)
+                for (int k = 0; k < 4; ++k) scaled[k * 5] = v[0];
+            else std::copy(v, v + 16, scaled);
+            matrix_math::multiply(m, scaled, v);
+            break;
+        }
+        default: break;
+        }
+        store(r, i, v);
+    });
+}
+
+// ---- arrays --------------------------------------------------------------------------
+
+// The element index at point i, or -1 after reporting it out of range.
+int element_index(KernelContext& ctx, const Arg& array, const Arg& index, int i) {
+    float f = index.at(0, i);
+    int k = std::isfinite(f) ? int(std::floor(f)) : -1;
+    if (k < 0 || k >= array.elements) {
+        ctx.error(fmt::format("array index {} is out of range [0, {}]", f, array.elements - 1));
+        return -1;
+    }
+    return k;
+}
+
+// r = a[i]; an index out of range gives 0 (or "").
+void aref(KernelContext& ctx) {
+    const Arg &r = ctx.arg(0), &a = ctx.arg(1), &idx = ctx.arg(2);
+    for_points(ctx, r, [&](int i) {
+        int k = element_index(ctx, a, idx, i);
+        if (r.type.base == BaseType::String) r.str(i) = k < 0 ? intern("") : a.str(i, k);
+        else
+            for (int c = 0; c < r.comps; ++c) r.at(c, i) = k < 0 ? 0.f : a.at(c, i, k);
+    });
+}
+
+// a[i] = v; an index out of range writes nothing.
+void aassign(KernelContext& ctx) {
+    const Arg &a = ctx.arg(0), &idx = ctx.arg(1), &v = ctx.arg(2);
+    for_points(ctx, a, [&](int i) {
+        int k = element_index(ctx, a, idx, i);
+        if (k < 0) return;
+        if (a.type.base == BaseType::String) a.str(i, k) = v.str(i);
+        else
+            for (int c = 0; c < a.comps; ++c) a.at(c, i, k) = v.at(v.comps == 1 ? 0 : c, i);
+    });
+}
+
+}  // namespace
+
+void register_core_kernels(KernelTable& t) {
+    for (const char* code : {"fff", "ttt", "mmm"}) {
+        t.add("add", code, binary_kernel<Add>);
+        t.add("sub", code, binary_kernel<Sub>);
+    }
+    for (const char* code : {"fff", "ttt", "tft", "ttf"}) {
+        t.add("mul", code, binary_kernel<Mul>);
+        t.add("div", code, binary_kernel<Div>);
+    }
+    for (const char* code : {"mmm", "mfm", "mmf"}) {
+        t.add("mul", code, matrix_mul);
+        t.add("div", code, matrix_div);
+    }
+    for (const char* code : {"ff", "tt", "mm"}) t.add("neg", code, neg);
+    for (const char* code : {"ff", "tt", "tf", "mm"}) t.add("assign", code, assign);
+    t.add("assign", "mf", assign_float_to_matrix);
+    t.add("assign", "ss", assign_string);
+    t.add("dot", "ftt", dot);
+    t.add("cross", "qqq", cross);
+    t.add("lt", "fff", compare<std::less<float>>);
+    t.add("le", "fff", compare<std::less_equal<float>>);
+    t.add("gt", "fff", compare<std::greater<float>>);
+    t.add("ge", "fff", compare<std::greater_equal<float>>);
+    for (const char* code : {"fff", "ftt", "fft", "ftf", "fmm", "fmf", "ffm"}) {
+        t.add("eq", code, equality<true>);
+        t.add("neq", code, equality<false>);
+    }
+    t.add("eq", "fss", string_equality<true>);
+    t.add("neq", "fss", string_equality<false>);
+    t.add("and", "fff", logical_and);
+    t.add("or", "fff", logical_or);
+    t.add("not", "ff", logical_not);
+    t.add("construct", "tfff", construct);
+    t.add("construct", "m" + std::string(16, 'f'), construct);
+    t.add("construct", "tsfff", construct_in_space);
+    t.add("construct", "ms" + std::string(16, 'f'), construct_in_space);
+    t.add("construct", "tst", construct_in_space);
+    t.add("construct", "msm", construct_in_space);
+    t.add("construct", "msf", construct_in_space);
+    for (const char* code : {"ff[f", "tt[f", "mm[f", "ss[f"}) t.add("aref", code, aref);
+    for (const char* code : {"f[ff", "t[ft", "m[fm", "s[fs", "t[ff"}) t.add("aassign", code, aassign);
+}
+
+}  // namespace sheen

@@ -1,0 +1,194 @@
+// slrun: shades a test grid with a compiled shader and prints or saves the
+// results, in the manner of OSL's testshade.
+#include "execute.h"
+#include "grid.h"
+#include "shader.h"
+
+#include <sheen/version.h>
+
+#include <CLI/CLI.hpp>
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+
+namespace {
+
+constexpr int kExitRuntimeError = 1;
+constexpr int kExitUsage = 2;
+
+struct NamedValues {
+    std::string name;
+    std::vector<std::string> values;
+};
+
+bool is_number(const std::string& s) {
+    char* end = nullptr;
+    std::strtod(s.c_str(), &end);
+    return !s.empty() && end == s.c_str() + s.size();
+}
+
+// Takes `--param NAME V...` and `--global NAME V...` out of the arguments:
+// the values run up to the next option, and may be negative numbers.
+std::vector<NamedValues> take_named(std::vector<std::string>& args, const std::string& flag) {
+    std::vector<NamedValues> out;
+    std::vector<std::string> rest;
+    for (size_t i = 0; i < args.size(); ++i) {
+        if (args[i] != flag || i + 1 >= args.size()) {
+            rest.push_back(args[i]);
+            continue;
+        }
+        NamedValues nv{args[++i], {}};
+        while (i + 1 < args.size() && (args[i + 1].rfind("-", 0) != 0 || is_number(args[i + 1])))
+            nv.values.push_back(args[++i]);
+        out.push_back(std::move(nv));
+    }
+    args = std::move(rest);
+    return out;
+}
+
+std::vector<float> numbers(const NamedValues& nv) {
+    std::vector<float> v;
+    for (const std::string& s : nv.values) {
+        if (!is_number(s)) throw sheen::UsageError(fmt::format("'{}': '{}' is not a number", nv.name, s));
+        v.push_back(std::strtof(s.c_str(), nullptr));
+    }
+    return v;
+}
+
+void set_param(sheen::ShaderInstance& inst, const NamedValues& nv) {
+    int index = inst.master().param(nv.name);
+    if (index >= 0 && inst.master().object().symbols[size_t(index)].type.base == sheen::BaseType::String)
+        inst.set_param(nv.name, nv.values);
+    else inst.set_param(nv.name, numbers(nv));
+}
+
+// One line per point in grid order, components separated by spaces; a uniform value once.
+void print_value(const std::string& name, const sheen::Arg& a) {
+    for (int i = 0; i < a.npoints; ++i) {
+        std::string line;
+        for (int e = 0; e < a.elements; ++e) {
+            if (a.type.base == sheen::BaseType::String) {
+                line += (line.empty() ? "" : " ") + *a.str(i, e);
+                continue;
+            }
+            for (int c = 0; c < a.comps; ++c) line += fmt::format("{}{:.9g}", line.empty() ? "" : " ", a.at(c, i, e));
+        }
+        std::cout << line << '\n';
+    }
+    (void)name;
+}
+
+bool write_image(const std::string& file, const sheen::Arg& a, const sheen::Grid& grid) {
+    int nu = grid.shape().nu, nv = grid.shape().nv;
+    int channels = a.comps * a.elements;
+    std::vector<float> pixels(size_t(nu) * size_t(nv) * size_t(channels));
+    for (int i = 0; i < nu * nv; ++i)
+        for (int e = 0; e < a.elements; ++e)
+            for (int c = 0; c < a.comps; ++c)
+                pixels[size_t(i) * size_t(channels) + size_t(e * a.comps + c)] = a.at(c, a.varying ? i : 0, e);
+    auto out = OIIO::ImageOutput::create(file);
+    if (!out) return false;
+    OIIO::ImageSpec spec(nu, nv, channels, OIIO::TypeDesc::FLOAT);
+    if (!out->open(file, spec)) return false;
+    bool ok = out->write_image(OIIO::TypeDesc::FLOAT, pixels.data());
+    return out->close() && ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    std::vector<NamedValues> params = take_named(args, "--param");
+    std::vector<NamedValues> globals = take_named(args, "--global");
+
+    CLI::App app{"slrun: shade a test grid with a compiled shader.\n"
+                 "The grid is the unit square u, v in [0,1] at z = 1 in camera space, seen from the origin\n"
+                 "(P = (u, v, 1), N = (0, 0, -1), s = u, t = v; see Grid::unit_square).\n"
+                 "  --param NAME VALUE...   set a shader parameter (one string, or numbers)\n"
+                 "  --global NAME VALUE...  set a predefined variable to one value for every point",
+                 "slrun"};
+    std::string shader;
+    std::vector<int> size = {1, 1};
+    std::vector<std::string> prints;
+    std::vector<std::string> images;
+    bool stats = false, debugnan = false, check_uninit = false;
+    std::string math = "precise";
+    uint64_t budget = sheen::ShadingOptions{}.instruction_budget;
+    app.add_option("shader", shader, "compiled shader (.slo)")->required();
+    app.add_option("-g", size, "grid size NU NV (default 1 1)")->expected(2);
+    app.add_option("--print", prints, "print a variable: one line per point, a uniform value once");
+    app.add_option("-o", images, "write a variable as an image: -o NAME FILE")->expected(2)->take_all();
+    app.add_flag("--stats", stats, "report time and instruction counts");
+    app.add_option("--math", math, "math mode: precise or fast")->check(CLI::IsMember({"precise", "fast"}));
+    app.add_flag("--debugnan", debugnan, "report the first instruction that produces a NaN or an infinity");
+    app.add_flag("--check-uninitialized", check_uninit, "report reads of unassigned variables");
+    app.add_option("--budget", budget, "instructions per grid before a run is stopped as runaway");
+    app.set_version_flag("--version", fmt::format("slrun (Sheen) {}", SHEEN_VERSION_STRING));
+    std::reverse(args.begin(), args.end());
+    try {
+        app.parse(args);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return kExitUsage;
+    }
+    if (images.size() % 2 != 0) {
+        std::cerr << "slrun: error: -o takes a variable name and a file name\n";
+        return kExitUsage;
+    }
+
+    try {
+        auto master = sheen::ShaderMaster::load(shader);
+        sheen::ShaderInstance instance(master);
+        for (const NamedValues& p : params) set_param(instance, p);
+        sheen::Grid grid = sheen::Grid::unit_square(size[0], size[1]);
+        for (const NamedValues& g : globals) grid.set_uniform(g.name, numbers(g));
+        sheen::DefaultHost host;
+        sheen::ShadingOptions options;
+        options.math = math == "fast" ? sheen::MathMode::Fast : sheen::MathMode::Precise;
+        options.debug_nan = debugnan;
+        options.check_uninitialized = check_uninit;
+        options.instruction_budget = budget;
+        sheen::Execution exec(instance, host, options);
+        auto start = std::chrono::steady_clock::now();
+        bool ok = exec.run(grid);
+        double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::cout.flush();
+        for (const std::string& name : prints) {
+            const sheen::Arg* a = exec.value(name);
+            if (!a) {
+                std::cerr << fmt::format("slrun: error: shader '{}' has no variable '{}' to print\n",
+                                         master->object().name, name);
+                return kExitUsage;
+            }
+            print_value(name, *a);
+        }
+        for (size_t i = 0; i < images.size(); i += 2) {
+            const sheen::Arg* a = exec.value(images[i]);
+            if (!a || a->type.base == sheen::BaseType::String || !write_image(images[i + 1], *a, grid)) {
+                std::cerr << fmt::format("slrun: error: cannot write '{}' to {}: {}\n", images[i], images[i + 1],
+                                         a ? OIIO::geterror() : "no such variable");
+                return kExitRuntimeError;
+            }
+        }
+        if (stats) {
+            const sheen::ExecutionStats& s = exec.stats();
+            std::cerr << fmt::format("slrun: {} points, {:.3f} ms, {:.1f} ns/point, {} instructions, {} point-instructions\n",
+                                     grid.npoints(), seconds * 1e3, seconds * 1e9 / grid.npoints(), s.instructions,
+                                     s.point_instructions);
+        }
+        return ok ? 0 : kExitRuntimeError;
+    } catch (const sheen::ObjectFormatError& e) {
+        std::cerr << "slrun: error: " << shader << ": " << e.what() << '\n';
+    } catch (const sheen::UsageError& e) {
+        std::cerr << "slrun: error: " << e.what() << '\n';
+        return kExitUsage;
+    }
+    return kExitRuntimeError;
+}

@@ -1,0 +1,488 @@
+#include "execute.h"
+
+#include "kernel_table.h"
+#include "matrix_math.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace sheen {
+
+namespace {
+
+int floats_per_element(TypeDesc t) { return t.base == BaseType::String ? 0 : t.components(); }
+
+}  // namespace
+
+Execution::Execution(const ShaderInstance& instance, ShadingHost& host, ShadingOptions options)
+    : instance_(instance), master_(instance.master()), object_(master_.object()), host_(host), options_(options) {}
+
+// ---- storage ----------------------------------------------------------------------
+
+void Execution::allocate() {
+    size_t nf = 0, ns = 0;
+    symbols_.assign(object_.symbols.size(), Arg{});
+    for (size_t i = 0; i < object_.symbols.size(); ++i) {
+        const Symbol& s = object_.symbols[i];
+        Arg& a = symbols_[i];
+        a.type = s.type;
+        a.varying = s.storage == Storage::Varying;
+        a.comps = floats_per_element(s.type);
+        a.elements = std::max(1, s.type.arraylen);
+        a.npoints = a.varying ? npoints_ : 1;
+        size_t n = size_t(a.elements) * size_t(a.npoints);
+        if (s.type.base == BaseType::String) ns += n;
+        else nf += n * size_t(a.comps);
+    }
+    floats_.assign(nf, 0.f);
+    strings_.assign(ns, intern(""));
+    nf = ns = 0;
+    for (Arg& a : symbols_) {
+        size_t n = size_t(a.elements) * size_t(a.npoints);
+        if (a.type.base == BaseType::String) {
+            a.s = strings_.data() + ns;
+            ns += n;
+        } else {
+            a.f = floats_.data() + nf;
+            nf += n * size_t(a.comps);
+        }
+    }
+    operand_args_.clear();
+    for (int sym : master_.operands()) operand_args_.push_back(symbols_[size_t(sym)]);
+    if (options_.check_uninitialized) {
+        initialized_.assign(object_.symbols.size(), {});
+        for (size_t i = 0; i < object_.symbols.size(); ++i) initialized_[i].assign(size_t(symbols_[i].npoints), 0);
+    }
+}
+
+// Copies one value (comps floats per element) into every point of `a`.
+static void broadcast(const Arg& a, const float* value) {
+    for (int e = 0; e < a.elements; ++e)
+        for (int c = 0; c < a.comps; ++c) std::fill_n(a.plane(c, e), a.npoints, value[e * a.comps + c]);
+}
+
+void Execution::bind_inputs() {
+    std::fill(floats_.begin(), floats_.end(), 0.f);
+    std::fill(strings_.begin(), strings_.end(), intern(""));
+    for (auto& flags : initialized_) std::fill(flags.begin(), flags.end(), 0);
+    for (size_t i = 0; i < object_.symbols.size(); ++i) {
+        const Symbol& s = object_.symbols[i];
+        const Arg& a = symbols_[i];
+        if (s.kind == SymbolKind::Const) {
+            if (a.type.base == BaseType::String)
+                for (size_t k = 0; k < s.value.strings.size(); ++k) a.s[k] = intern(s.value.strings[k]);
+            else broadcast(a, s.value.floats.data());
+            if (!initialized_.empty()) std::fill(initialized_[i].begin(), initialized_[i].end(), 1);
+        } else if (s.kind == SymbolKind::Global) {
+            if (!initialized_.empty()) std::fill(initialized_[i].begin(), initialized_[i].end(), 1);
+            const Grid::Binding* b = grid_->find(s.name);
+            if (!b) continue;
+            size_t per_point = size_t(a.comps) * size_t(a.elements);
+            if (!b->varying) {
+                if (b->values.size() != per_point)
+                    throw UsageError(fmt::format("'{}' is a {} and needs {} values, not {}", s.name, s.type.name(),
+                                                 per_point, b->values.size()));
+                broadcast(a, b->values.data());
+            } else if (!a.varying) {
+                throw UsageError(fmt::format("'{}' is uniform: bind one value, not one per point", s.name));
+            } else {
+                if (b->values.size() != per_point * size_t(npoints_))
+                    throw UsageError(fmt::format("'{}' is a {} and needs {} values per point", s.name,
+                                                 s.type.name(), per_point));
+                std::copy(b->values.begin(), b->values.end(), a.f);
+            }
+        } else if (s.kind == SymbolKind::Param) {
+            bind_param(int(i));
+        }
+    }
+}
+
+void Execution::bind_param(int symbol) {
+    const Symbol& s = object_.symbols[size_t(symbol)];
+    const Arg& a = symbols_[size_t(symbol)];
+    if (!initialized_.empty()) std::fill(initialized_[size_t(symbol)].begin(), initialized_[size_t(symbol)].end(), 1);
+    if (const ParamValue* v = instance_.bound(symbol)) {
+        if (a.type.base == BaseType::String) {
+            for (int p = 0; p < a.npoints; ++p)
+                for (int e = 0; e < a.elements; ++e) a.str(p, e) = intern(v->strings[size_t(e)]);
+        } else if (!v->varying) {
+            broadcast(a, v->floats.data());
+        } else {
+            if (v->npoints != npoints_)
+                throw UsageError(fmt::format("parameter '{}' has values for {} points, the grid has {}", s.name,
+                                             v->npoints, npoints_));
+            std::copy(v->floats.begin(), v->floats.end(), a.f);
+        }
+        return;
+    }
+    if (s.has_init_code()) return;  // run() runs the init code
+    if (a.type.base == BaseType::String) {
+        for (int p = 0; p < a.npoints; ++p)
+            for (int e = 0; e < a.elements; ++e) a.str(p, e) = intern(s.value.strings[size_t(e)]);
+        return;
+    }
+    std::vector<float> value = s.value.floats;
+    if (!s.space.empty()) {
+        // A default written in a named space: convert it to "current" (or rgb).
+        float m[16];
+        ustring space = intern(s.space);
+        for (int e = 0; e < a.elements; ++e) {
+            float* v = value.data() + e * a.comps;
+            if (s.type.base == BaseType::Color) {
+                if (!matrix_math::color_from_space(space, v, v))
+                    throw UsageError(fmt::format("parameter '{}': unknown color space '{}'", s.name, s.space));
+            } else if (!space_matrix(space, intern("current"), m)) {
+                throw UsageError(fmt::format("parameter '{}': unknown coordinate system '{}'", s.name, s.space));
+            } else if (s.type.base == BaseType::Point) {
+                matrix_math::transform_point(m, v, v);
+            } else if (s.type.base == BaseType::Vector) {
+                matrix_math::transform_vector(m, v, v);
+            } else if (s.type.base == BaseType::Normal) {
+                float inv[16];
+                matrix_math::inverse(m, inv);
+                matrix_math::transform_normal(inv, v, v);
+            } else if (s.type.base == BaseType::Matrix) {
+                // `matrix "space" (...)` prepends the current-to-space matrix.
+                float to_space[16];
+                space_matrix(intern("current"), space, to_space);
+                matrix_math::multiply(to_space, v, v);
+            }
+        }
+    }
+    broadcast(a, value.data());
+}
+
+// ---- running ----------------------------------------------------------------------
+
+bool Execution::run(const Grid& grid) {
+    grid_ = &grid;
+    if (grid.npoints() != npoints_ || symbols_.empty()) {
+        npoints_ = grid.npoints();
+        allocate();
+    }
+    shape_ = grid.shape();
+    grid_globals_.clear();
+    bind_inputs();
+    stats_ = {};
+    errors_ = 0;
+    stopped_ = nan_reported_ = false;
+    random_state_ = 0x9e3779b9u;
+    levels_.assign(1, Level{std::vector<uint8_t>(size_t(npoints_), 1), npoints_});
+    loops_.clear();
+    calls_.clear();
+    for (size_t i = 0; i < object_.symbols.size(); ++i) {
+        const Symbol& s = object_.symbols[i];
+        if (s.kind == SymbolKind::Param && s.has_init_code() && !instance_.bound(int(i))) run_block(s.init_begin, s.init_end);
+    }
+    run_block(object_.main_begin, int(object_.code.size()));
+    return errors_ == 0;
+}
+
+Mask Execution::mask_of(const Level& l) const {
+    Mask m;
+    m.npoints = npoints_;
+    m.bits = l.count == npoints_ ? nullptr : l.bits.data();
+    return m;
+}
+
+void Execution::run_block(int begin, int end) {
+    using K = PreparedOp::Kind;
+    const auto& ops = master_.ops();
+    for (int pc = begin; pc < end && !stopped_;) {
+        if (current().count == 0) return;
+        const PreparedOp& op = ops[size_t(pc)];
+        const Instruction& ins = object_.code[size_t(pc)];
+        if (++stats_.instructions > options_.instruction_budget) {
+            runtime_error(ins, fmt::format("stopped after {} instructions (the instruction budget): is a loop endless?",
+                                           options_.instruction_budget));
+            stopped_ = true;
+            return;
+        }
+        switch (op.kind) {
+        case K::Kernel: case K::Missing: run_kernel(pc); ++pc; break;
+        case K::If: run_if(pc); pc = op.jump[1]; break;
+        case K::Loop: run_loop(pc); pc = op.jump[3]; break;
+        case K::Break: case K::Continue: {
+            size_t n = size_t(symbols_[size_t(ins.args[0])].f[0]);
+            const LoopFrame& loop = loops_[loops_.size() - n];
+            leave(op.kind == K::Break ? loop.running : loop.iteration);
+            ++pc;
+            break;
+        }
+        case K::FunctionCall:
+            levels_.push_back(current());
+            calls_.push_back(levels_.size() - 1);
+            run_block(pc + 1, op.jump[0]);
+            calls_.pop_back();
+            pop_level();
+            pc = op.jump[0];
+            break;
+        case K::Return: leave(calls_.back()); ++pc; break;
+        case K::Illuminance:
+            // One pass of the body per light the host attaches; hosts attach
+            // lights with the lighting interface, which does not exist yet.
+            pc = op.jump[0];
+            break;
+        case K::Illuminate: case K::Solar: run_light_block(pc); pc = op.jump[0]; break;
+        case K::Gather:
+            // With no ray tracer every ray misses: the else branch runs.
+            run_block(op.jump[0], op.jump[1]);
+            pc = op.jump[1];
+            break;
+        }
+    }
+}
+
+void Execution::run_kernel(int pc) {
+    const PreparedOp& op = master_.ops()[size_t(pc)];
+    const Instruction& ins = object_.code[size_t(pc)];
+    Arg* args = operand_args_.data() + op.first_operand;
+    if (op.kind == PreparedOp::Kind::Missing) {
+        std::vector<TypeDesc> types;
+        for (int i = 0; i < op.operand_count; ++i) types.push_back(args[i].type);
+        runtime_error(ins, fmt::format("'{}' is not implemented yet for operands '{}'", ins.op,
+                                       operand_code(types.data(), int(types.size()))));
+        return;
+    }
+    if (options_.check_uninitialized) check_initialized(ins, pc);
+    KernelContext ctx;
+    ctx.args = args;
+    ctx.nargs = op.operand_count;
+    ctx.mask = mask_of(current());
+    ctx.grid = shape_;
+    ctx.math = options_.math;
+    ctx.services = this;
+    ctx.ins = &ins;
+    current_ = &ins;
+    op.kernel(ctx);
+    stats_.point_instructions += op.uniform ? 1 : uint64_t(current().count);
+    if (options_.debug_nan && !nan_reported_) check_nan(ins, args);
+}
+
+// Removes the active points from every level down to `level` (a loop, an
+// iteration or a function call that they leave).
+void Execution::leave(size_t level) {
+    std::vector<uint8_t> leaving = current().bits;
+    for (size_t l = levels_.size(); l-- > level;) {
+        Level& lv = levels_[l];
+        for (int i = 0; i < npoints_; ++i)
+            if (leaving[size_t(i)] && lv.bits[size_t(i)]) {
+                lv.bits[size_t(i)] = 0;
+                --lv.count;
+            }
+    }
+}
+
+// A new level: the current points where the condition holds (or does not).
+void Execution::push_level(const Arg& condition, bool invert) {
+    Level next;
+    next.bits.assign(size_t(npoints_), 0);
+    const Level& cur = current();
+    const float* c = condition.f;
+    for (int i = 0; i < npoints_; ++i) {
+        bool on = cur.bits[size_t(i)] && ((c[i] != 0.f) != invert);
+        next.bits[size_t(i)] = on;
+        next.count += on;
+    }
+    levels_.push_back(std::move(next));
+}
+
+void Execution::run_if(int pc) {
+    const PreparedOp& op = master_.ops()[size_t(pc)];
+    const Arg& cond = symbols_[size_t(object_.code[size_t(pc)].args[0])];
+    if (!cond.varying) {
+        if (uniform_true(cond)) run_block(pc + 1, op.jump[0]);
+        else run_block(op.jump[0], op.jump[1]);
+        return;
+    }
+    push_level(cond, false);
+    run_block(pc + 1, op.jump[0]);
+    pop_level();
+    if (op.jump[1] > op.jump[0]) {
+        push_level(cond, true);
+        run_block(op.jump[0], op.jump[1]);
+        pop_level();
+    }
+}
+
+// loop: [condition][body][step] until no point is left.
+void Execution::run_loop(int pc) {
+    const PreparedOp& op = master_.ops()[size_t(pc)];
+    const Arg& cond = symbols_[size_t(object_.code[size_t(pc)].args[0])];
+    levels_.push_back(current());
+    size_t running = levels_.size() - 1;
+    loops_.push_back({running, running});
+    while (!stopped_) {
+        run_block(pc + 1, op.jump[1]);
+        Level& run = levels_[running];
+        if (!cond.varying) {
+            if (!uniform_true(cond)) break;
+        } else {
+            for (int i = 0; i < npoints_; ++i)
+                if (run.bits[size_t(i)] && cond.f[i] == 0.f) {
+                    run.bits[size_t(i)] = 0;
+                    --run.count;
+                }
+        }
+        if (levels_[running].count == 0) break;
+        levels_.push_back(levels_[running]);
+        loops_.back().iteration = levels_.size() - 1;
+        run_block(op.jump[1], op.jump[2]);
+        pop_level();
+        if (levels_[running].count == 0) break;
+        run_block(op.jump[2], op.jump[3]);
+    }
+    loops_.pop_back();
+    levels_.resize(running);
+}
+
+// illuminate(position [, axis, angle]) and solar([axis, angle]) in a light:
+// set L for the surface points Ps and run the body for those in the cone.
+void Execution::run_light_block(int pc) {
+    const PreparedOp& op = master_.ops()[size_t(pc)];
+    const Instruction& ins = object_.code[size_t(pc)];
+    bool illuminate = op.kind == PreparedOp::Kind::Illuminate;
+    const Arg* L = value("L");
+    const Arg* Ps = global("Ps");
+    const Arg* pos = illuminate ? &symbols_[size_t(ins.args[0])] : nullptr;
+    size_t axis_arg = illuminate ? 1 : 0;
+    bool cone = ins.args.size() > axis_arg;
+    const Arg* axis = cone ? &symbols_[size_t(ins.args[axis_arg])] : nullptr;
+    const Arg* angle = cone ? &symbols_[size_t(ins.args[axis_arg + 1])] : nullptr;
+    Level inside;
+    inside.bits.assign(size_t(npoints_), 0);
+    const Level& cur = current();
+    for (int i = 0; i < npoints_; ++i) {
+        if (!cur.bits[size_t(i)]) continue;
+        float l[3] = {0, 0, 0};
+        for (int c = 0; c < 3; ++c) {
+            if (illuminate) l[c] = (Ps ? Ps->at(c, i) : 0.f) - pos->at(c, i);
+            else if (axis) l[c] = axis->at(c, i);
+        }
+        bool in = true;
+        if (cone && illuminate) {
+            float ll = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+            float aa = std::sqrt(axis->at(0, i) * axis->at(0, i) + axis->at(1, i) * axis->at(1, i) +
+                                 axis->at(2, i) * axis->at(2, i));
+            float d = ll > 0 && aa > 0 ? (l[0] * axis->at(0, i) + l[1] * axis->at(1, i) + l[2] * axis->at(2, i)) / (ll * aa)
+                                       : 1.f;
+            in = std::acos(std::clamp(d, -1.f, 1.f)) <= angle->at(0, i);
+        }
+        if (L && L->varying)
+            for (int c = 0; c < 3; ++c) L->at(c, i) = l[c];
+        inside.bits[size_t(i)] = in;
+        inside.count += in;
+    }
+    levels_.push_back(std::move(inside));
+    run_block(pc + 1, op.jump[0]);
+    pop_level();
+}
+
+// ---- checks and errors -------------------------------------------------------------
+
+void Execution::runtime_error(const Instruction& ins, const std::string& message) {
+    ++errors_;
+    const std::string& file = ins.file < int(object_.source_files.size()) ? object_.source_files[size_t(ins.file)] : "";
+    host_.error(RuntimeError{file, ins.line, message});
+}
+
+void Execution::error(const KernelContext& ctx, const std::string& message) {
+    runtime_error(ctx.ins ? *ctx.ins : *current_, message);
+}
+
+void Execution::check_nan(const Instruction& ins, const Arg* args) {
+    const Level& cur = current();
+    for (size_t k = 0; k < ins.args.size(); ++k) {
+        const Arg& a = args[k];
+        if (!ins.writes(k) || a.type.base == BaseType::String) continue;
+        for (int e = 0; e < a.elements; ++e)
+            for (int c = 0; c < a.comps; ++c)
+                for (int i = 0; i < a.npoints; ++i) {
+                    if (a.varying && !cur.bits[size_t(i)]) continue;
+                    float v = a.plane(c, e)[i];
+                    if (std::isfinite(v)) continue;
+                    runtime_error(ins, fmt::format("'{}' produced {} in '{}' (debugnan)", ins.op,
+                                                   std::isnan(v) ? "NaN" : "an infinity",
+                                                   object_.symbols[size_t(ins.args[k])].name));
+                    nan_reported_ = true;
+                    return;
+                }
+    }
+}
+
+void Execution::check_initialized(const Instruction& ins, int pc) {
+    const PreparedOp& op = master_.ops()[size_t(pc)];
+    const Level& cur = current();
+    for (int k = 0; k < op.operand_count; ++k) {
+        int sym = master_.operands()[size_t(op.first_operand + k)];
+        auto& flags = initialized_[size_t(sym)];
+        bool varying = symbols_[size_t(sym)].varying;
+        if (ins.writes(size_t(k))) {
+            // Array elements and components are written one at a time: the
+            // variable counts as assigned once any part of it is.
+            for (int i = 0; i < npoints_; ++i)
+                if (cur.bits[size_t(i)]) flags[size_t(varying ? i : 0)] = 1;
+            continue;
+        }
+        for (int i = 0; i < npoints_; ++i)
+            if (cur.bits[size_t(i)] && !flags[size_t(varying ? i : 0)]) {
+                runtime_error(ins, fmt::format("'{}' is read before it is assigned",
+                                               object_.symbols[size_t(sym)].name));
+                std::fill(flags.begin(), flags.end(), 1);  // once per variable
+                break;
+            }
+    }
+}
+
+// ---- services ------------------------------------------------------------------------
+
+bool Execution::space_matrix(ustring from, ustring to, float m[16]) {
+    if (from == to || (*from == "current" && *to == "current")) {
+        matrix_math::identity(m);
+        return true;
+    }
+    std::array<float, 16> c_from, c_to;
+    if (!host_.current_to(*from, c_from) || !host_.current_to(*to, c_to)) return false;
+    float from_c[16];
+    matrix_math::inverse(c_from.data(), from_c);
+    matrix_math::multiply(from_c, c_to.data(), m);
+    return true;
+}
+
+const Arg* Execution::global(std::string_view name) {
+    for (size_t i = 0; i < object_.symbols.size(); ++i)
+        if (object_.symbols[i].kind == SymbolKind::Global && object_.symbols[i].name == name) return &symbols_[i];
+    const Grid::Binding* b = grid_ ? grid_->find(name) : nullptr;
+    if (!b) return nullptr;
+    // A value the host bound but the shader does not name (du for Du(), Ng
+    // for faceforward()): a read-only view of the binding.
+    Arg a;
+    a.varying = b->varying;
+    a.npoints = b->varying ? npoints_ : 1;
+    a.comps = int(b->values.size()) / a.npoints;
+    a.type = TypeDesc(a.comps == 1 ? BaseType::Float : a.comps == 16 ? BaseType::Matrix : BaseType::Point);
+    a.f = const_cast<float*>(b->values.data());
+    grid_globals_.push_back(a);
+    return &grid_globals_.back();
+}
+
+float Execution::random01() {
+    // xorshift32: cheap, and repeatable run after run.
+    random_state_ ^= random_state_ << 13;
+    random_state_ ^= random_state_ >> 17;
+    random_state_ ^= random_state_ << 5;
+    return float(random_state_ >> 8) * (1.f / 16777216.f);
+}
+
+const Arg* Execution::value(std::string_view name) const {
+    for (size_t i = 0; i < object_.symbols.size(); ++i) {
+        const Symbol& s = object_.symbols[i];
+        if ((s.kind == SymbolKind::Global || s.kind == SymbolKind::Param) && s.name == name) return &symbols_[i];
+    }
+    return nullptr;
+}
+
+}  // namespace sheen

@@ -1,0 +1,106 @@
+// Runs a shader instance over a grid: SIMD over the grid's points, one
+// kernel call per instruction, varying control flow under run masks.
+#pragma once
+
+#include "grid.h"
+#include "host.h"
+#include "shader.h"
+
+#include <cstdint>
+#include <deque>
+#include <string_view>
+#include <vector>
+
+namespace sheen {
+
+struct ShadingOptions {
+    MathMode math = MathMode::Precise;
+    // Instructions one grid may execute (each counted once however many
+    // points it runs for) before the run is stopped as a runaway loop.
+    uint64_t instruction_budget = 100'000'000;
+    // Report reads of variables that no statement has assigned yet (slower).
+    bool check_uninitialized = false;
+    // Report the first instruction that produces a NaN or an infinity.
+    bool debug_nan = false;
+};
+
+struct ExecutionStats {
+    uint64_t instructions = 0;        // instructions executed, once per grid each
+    uint64_t point_instructions = 0;  // the same weighted by the points they ran for
+};
+
+class Execution : private KernelServices {
+public:
+    Execution(const ShaderInstance& instance, ShadingHost& host, ShadingOptions options = {});
+
+    // Shades the grid. Run-time errors go to the host with their source line;
+    // returns false if there were any. The other points' results stay intact.
+    bool run(const Grid& grid);
+
+    // The value of a global or parameter after run() (Ci, Oi, P, N, output
+    // parameters, ...), or null when the shader has no such variable.
+    const Arg* value(std::string_view name) const;
+    const ExecutionStats& stats() const { return stats_; }
+
+private:
+    // A run mask: one byte per point, and how many are on.
+    struct Level {
+        std::vector<uint8_t> bits;
+        int count = 0;
+    };
+    struct LoopFrame {
+        size_t running, iteration;  // indices into levels_
+    };
+
+    const ShaderInstance& instance_;
+    const ShaderMaster& master_;
+    const ShaderObject& object_;
+    ShadingHost& host_;
+    ShadingOptions options_;
+    ExecutionStats stats_;
+
+    int npoints_ = 0;
+    GridShape shape_;
+    const Grid* grid_ = nullptr;
+    std::vector<float> floats_;
+    std::vector<ustring> strings_;
+    std::vector<Arg> symbols_;        // one view per symbol
+    std::vector<Arg> operand_args_;  // one per operand of every instruction
+    std::deque<Arg> grid_globals_;   // views of grid bindings the shader does not name (stable addresses)
+    std::vector<std::vector<uint8_t>> initialized_;  // check_uninitialized: per symbol and point
+    std::vector<Level> levels_;
+    std::vector<LoopFrame> loops_;
+    std::vector<size_t> calls_;  // the level of each functioncall being run
+    const Instruction* current_ = nullptr;
+    bool stopped_ = false, nan_reported_ = false;
+    int errors_ = 0;
+    uint32_t random_state_ = 0x9e3779b9u;
+
+    void allocate();
+    void bind_inputs();
+    void bind_param(int symbol);
+    void run_block(int begin, int end);
+    void run_kernel(int pc);
+    void run_if(int pc);
+    void run_loop(int pc);
+    void run_light_block(int pc);
+    void leave(size_t down_to_level);
+    void push_level(const Arg& condition, bool invert);
+    void pop_level() { levels_.pop_back(); }
+    Level& current() { return levels_.back(); }
+    Mask mask_of(const Level& l) const;
+    bool uniform_true(const Arg& a) const { return a.f[0] != 0.f; }
+    void runtime_error(const Instruction& ins, const std::string& message);
+    void check_nan(const Instruction& ins, const Arg* args);
+    void check_initialized(const Instruction& ins, int pc);
+
+    // KernelServices
+    void error(const KernelContext& ctx, const std::string& message) override;
+    void print(const std::string& text) override { host_.print(text); }
+    bool space_matrix(ustring from, ustring to, float m[16]) override;
+    void clipping(float& near, float& far) override { host_.clipping(near, far); }
+    const Arg* global(std::string_view name) override;
+    float random01() override;
+};
+
+}  // namespace sheen

@@ -1,0 +1,76 @@
+#include "grid.h"
+
+#include "shader.h"
+
+#include <fmt/format.h>
+
+namespace sheen {
+
+Grid Grid::surface(int nu, int nv) {
+    if (nu < 1 || nv < 1) throw UsageError(fmt::format("a grid needs at least 1 x 1 points, not {} x {}", nu, nv));
+    Grid g;
+    g.shape_ = GridShape{nu, nv, true};
+    return g;
+}
+
+Grid Grid::batch(int npoints) {
+    if (npoints < 1) throw UsageError(fmt::format("a batch needs at least one point, not {}", npoints));
+    Grid g;
+    g.shape_ = GridShape{npoints, 1, false};
+    return g;
+}
+
+Grid Grid::unit_square(int nu, int nv) {
+    Grid g = surface(nu, nv);
+    size_t n = size_t(g.npoints());
+    std::vector<float> u(n), v(n), P(3 * n), N(3 * n), dPdu(3 * n, 0.f), dPdv(3 * n, 0.f);
+    for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            size_t k = size_t(j) * size_t(nu) + size_t(i);
+            u[k] = nu > 1 ? float(i) / float(nu - 1) : 0.f;
+            v[k] = nv > 1 ? float(j) / float(nv - 1) : 0.f;
+            P[k] = u[k], P[n + k] = v[k], P[2 * n + k] = 1.f;
+            N[k] = 0.f, N[n + k] = 0.f, N[2 * n + k] = -1.f;
+            dPdu[k] = 1.f, dPdv[n + k] = 1.f;
+        }
+    g.set_varying("u", u);
+    g.set_varying("v", v);
+    g.set_varying("s", u);
+    g.set_varying("t", v);
+    g.set_uniform("du", {nu > 1 ? 1.f / float(nu - 1) : 1.f});
+    g.set_uniform("dv", {nv > 1 ? 1.f / float(nv - 1) : 1.f});
+    g.set_varying("P", P);
+    g.set_varying("Ps", P);
+    g.set_varying("I", P);
+    g.set_varying("N", N);
+    g.set_varying("Ng", N);
+    g.set_varying("dPdu", dPdu);
+    g.set_varying("dPdv", dPdv);
+    for (const char* c : {"Cs", "Os"}) g.set_uniform(c, {1.f, 1.f, 1.f});
+    g.set_uniform("E", {0.f, 0.f, 0.f});
+    g.set_uniform("dPdtime", {0.f, 0.f, 0.f});
+    for (const char* f : {"time", "dtime"}) g.set_uniform(f, {0.f});
+    g.set_uniform("ncomps", {3.f});
+    g.set_uniform("alpha", {1.f});
+    return g;
+}
+
+void Grid::set_uniform(std::string_view name, std::vector<float> value) {
+    if (value.empty()) throw UsageError(fmt::format("'{}': no value given", name));
+    bindings_[std::string(name)] = Binding{false, std::move(value)};
+}
+
+void Grid::set_varying(std::string_view name, std::vector<float> planes) {
+    size_t n = size_t(npoints());
+    if (planes.empty() || planes.size() % n != 0)
+        throw UsageError(fmt::format("'{}': {} values are not a whole number of planes of {} points", name,
+                                     planes.size(), n));
+    bindings_[std::string(name)] = Binding{true, std::move(planes)};
+}
+
+const Grid::Binding* Grid::find(std::string_view name) const {
+    auto it = bindings_.find(name);
+    return it == bindings_.end() ? nullptr : &it->second;
+}
+
+}  // namespace sheen

@@ -1,0 +1,49 @@
+// The points one call shades: a REYES grid of nu x nv points (u varying
+// fastest), or a flat batch with no neighbours. The host binds the values of
+// the predefined variables the shader reads (ShaderObject::globals_read)
+// by name: one value for every point (uniform) or one per point.
+#pragma once
+
+#include "kernel.h"
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sheen {
+
+class Grid {
+public:
+    static Grid surface(int nu, int nv);
+    static Grid batch(int npoints);
+    // A test patch with every predefined variable bound: the unit square
+    // u, v in [0,1] at z = 1 in camera ("current") space, seen from the eye
+    // at the origin: P = (u, v, 1), I = P, N = Ng = (0, 0, -1) facing the
+    // eye, dPdu = (1,0,0), dPdv = (0,1,0), s = u, t = v, du = 1/(nu-1) and
+    // dv = 1/(nv-1) (1 along a direction of one point), Cs = Os = 1, Ps = P,
+    // E = 0, time = dtime = 0, ncomps = 3, alpha = 1; Ci, Oi, Cl, Ol, L = 0.
+    static Grid unit_square(int nu, int nv);
+
+    int npoints() const { return shape_.nu * shape_.nv; }
+    const GridShape& shape() const { return shape_; }
+
+    // Binds a global to one value for every point (its components).
+    void set_uniform(std::string_view name, std::vector<float> value);
+    // Binds a global to one value per point, as component planes (component c
+    // of point i at c * npoints + i). Throws UsageError unless the count is a
+    // multiple of npoints.
+    void set_varying(std::string_view name, std::vector<float> planes);
+
+    struct Binding {
+        bool varying = false;
+        std::vector<float> values;
+    };
+    const Binding* find(std::string_view name) const;
+
+private:
+    GridShape shape_;
+    std::map<std::string, Binding, std::less<>> bindings_;
+};
+
+}  // namespace sheen

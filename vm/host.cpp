@@ -1,0 +1,57 @@
+#include "host.h"
+
+#include <cstdio>
+#include <iostream>
+
+namespace sheen {
+
+namespace {
+
+using Matrix = std::array<float, 16>;
+
+constexpr Matrix kIdentity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+Matrix multiply(const Matrix& a, const Matrix& b) {
+    Matrix r{};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            for (int k = 0; k < 4; ++k) r[i * 4 + j] += a[i * 4 + k] * b[k * 4 + j];
+    return r;
+}
+
+}  // namespace
+
+DefaultHost::DefaultHost() {
+    for (const char* name : {"current", "camera", "world", "object", "shader"}) spaces_[name] = kIdentity;
+    set_resolution(640, 640);
+}
+
+// camera -> screen: a 90-degree perspective, depth mapped to [0,1] between
+// the clipping planes; screen -> NDC: [-1,1] to [0,1] with y down; NDC -> raster: pixels.
+void DefaultHost::set_resolution(int xres, int yres) {
+    float n = near_, f = far_;
+    Matrix screen = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, f / (f - n), 1, 0, 0, -f * n / (f - n), 0};
+    Matrix ndc = {0.5f, 0, 0, 0, 0, -0.5f, 0, 0, 0, 0, 1, 0, 0.5f, 0.5f, 0, 1};
+    Matrix raster = {float(xres), 0, 0, 0, 0, float(yres), 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    spaces_["screen"] = screen;
+    spaces_["NDC"] = multiply(screen, ndc);
+    spaces_["raster"] = multiply(spaces_["NDC"], raster);
+}
+
+void DefaultHost::print(const std::string& text) {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+}
+
+void DefaultHost::error(const RuntimeError& e) {
+    ++errors_;
+    std::cerr << e.file << ':' << e.line << ": error: " << e.message << '\n';
+}
+
+bool DefaultHost::current_to(const std::string& space, Matrix& m) {
+    auto it = spaces_.find(space);
+    if (it == spaces_.end()) return false;
+    m = it->second;
+    return true;
+}
+
+}  // namespace sheen

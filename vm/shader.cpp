@@ -1,0 +1,112 @@
+#include "shader.h"
+
+#include "kernel_table.h"
+
+#include <fmt/format.h>
+
+#include <unordered_map>
+
+namespace sheen {
+
+namespace {
+
+PreparedOp::Kind control_kind(const std::string& op) {
+    using K = PreparedOp::Kind;
+    static const std::unordered_map<std::string, K> kinds = {
+        {"if", K::If},           {"loop", K::Loop},           {"break", K::Break},
+        {"continue", K::Continue}, {"functioncall", K::FunctionCall}, {"return", K::Return},
+        {"illuminance", K::Illuminance}, {"illuminate", K::Illuminate}, {"solar", K::Solar},
+        {"gather", K::Gather},
+    };
+    auto it = kinds.find(op);
+    return it == kinds.end() ? K::Kernel : it->second;
+}
+
+}  // namespace
+
+ShaderMaster::ShaderMaster(ShaderObject object) : object_(std::move(object)) {
+    const KernelTable& kernels = KernelTable::standard();
+    for (const Instruction& ins : object_.code) {
+        PreparedOp op;
+        op.kind = control_kind(ins.op);
+        op.first_operand = int(operands_.size());
+        op.operand_count = int(ins.args.size());
+        op.jump = ins.jump;
+        operands_.insert(operands_.end(), ins.args.begin(), ins.args.end());
+        if (op.kind == PreparedOp::Kind::Kernel) {
+            std::vector<TypeDesc> types;
+            for (size_t i = 0; i < ins.args.size(); ++i) {
+                const Symbol& s = object_.symbols[size_t(ins.args[i])];
+                types.push_back(s.type);
+                if (ins.writes(i) && s.storage == Storage::Varying) op.uniform = false;
+            }
+            op.kernel = kernels.find(ins.op, types);
+            if (!op.kernel) op.kind = PreparedOp::Kind::Missing;
+        }
+        ops_.push_back(op);
+    }
+}
+
+std::shared_ptr<const ShaderMaster> ShaderMaster::load(const std::string& path) {
+    return std::make_shared<const ShaderMaster>(load_object(path));
+}
+
+int ShaderMaster::param(std::string_view name) const {
+    for (size_t i = 0; i < object_.symbols.size(); ++i)
+        if (object_.symbols[i].kind == SymbolKind::Param && object_.symbols[i].name == name) return int(i);
+    return -1;
+}
+
+ShaderInstance::ShaderInstance(std::shared_ptr<const ShaderMaster> master)
+    : master_(std::move(master)), values_(master_->object().symbols.size()) {}
+
+int ShaderInstance::checked_param(std::string_view name, size_t count, bool strings) const {
+    int index = master_->param(name);
+    if (index < 0) throw UsageError(fmt::format("shader '{}' has no parameter '{}'", master_->object().name, name));
+    const Symbol& s = master_->object().symbols[size_t(index)];
+    bool is_string = s.type.base == BaseType::String;
+    size_t want = size_t(std::max(1, s.type.arraylen)) * size_t(is_string ? 1 : s.type.components());
+    if (is_string != strings)
+        throw UsageError(fmt::format("parameter '{}' is a {}: give it {}", name, s.type.name(),
+                                     is_string ? "strings" : "numbers"));
+    if (count != want)
+        throw UsageError(fmt::format("parameter '{}' is a {} and needs {} value{}, not {}", name, s.type.name(), want,
+                                     want == 1 ? "" : "s", count));
+    return index;
+}
+
+void ShaderInstance::set_param(std::string_view name, std::vector<float> values) {
+    int index = checked_param(name, values.size(), false);
+    auto v = std::make_unique<ParamValue>();
+    v->floats = std::move(values);
+    values_[size_t(index)] = std::move(v);
+}
+
+void ShaderInstance::set_param(std::string_view name, std::vector<std::string> values) {
+    int index = checked_param(name, values.size(), true);
+    auto v = std::make_unique<ParamValue>();
+    v->strings = std::move(values);
+    values_[size_t(index)] = std::move(v);
+}
+
+void ShaderInstance::set_varying_param(std::string_view name, std::vector<float> planes, int npoints) {
+    if (npoints < 1) throw UsageError("a varying parameter needs at least one point");
+    int index = master_->param(name);
+    if (index < 0) throw UsageError(fmt::format("shader '{}' has no parameter '{}'", master_->object().name, name));
+    const Symbol& s = master_->object().symbols[size_t(index)];
+    if (s.storage != Storage::Varying)
+        throw UsageError(fmt::format("parameter '{}' is uniform: it takes one value, not one per point", name));
+    checked_param(name, planes.size() / size_t(npoints), false);
+    if (planes.size() % size_t(npoints) != 0)
+        throw UsageError(fmt::format("parameter '{}': {} values do not divide into {} points", name, planes.size(),
+                                     npoints));
+    auto v = std::make_unique<ParamValue>();
+    v->varying = true;
+    v->npoints = npoints;
+    v->floats = std::move(planes);
+    values_[size_t(index)] = std::move(v);
+}
+
+const ParamValue* ShaderInstance::bound(int symbol) const { return values_[size_t(symbol)].get(); }
+
+}  // namespace sheen

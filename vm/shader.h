@@ -1,0 +1,88 @@
+// Compiled shaders ready to run. A ShaderMaster is an object file prepared
+// once for execution (immutable, shared between threads and instances); a
+// ShaderInstance is a master with parameter values bound, as a RIB
+// `Surface "plastic" "Ks" [0]` line makes one.
+#pragma once
+
+#include "kernel.h"
+#include "object.h"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sheen {
+
+// Thrown for misuse of the runtime's API (an unknown parameter, values of
+// the wrong size); the message says what was expected.
+struct UsageError : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+// One instruction as the executor runs it.
+struct PreparedOp {
+    enum class Kind : uint8_t {
+        Kernel, If, Loop, Break, Continue, FunctionCall, Return, Illuminance, Illuminate, Solar, Gather,
+        Missing,  // no kernel for these operand types: a run-time error if reached
+    };
+    Kind kind = Kind::Kernel;
+    Kernel kernel = nullptr;
+    int first_operand = 0;  // into ShaderMaster::operands()
+    int operand_count = 0;
+    std::array<int, 4> jump = {-1, -1, -1, -1};
+    bool uniform = true;  // every written operand is uniform: the kernel runs once per grid
+};
+
+class ShaderMaster {
+public:
+    explicit ShaderMaster(ShaderObject object);
+    // Reads and prepares an object file; throws ObjectFormatError.
+    static std::shared_ptr<const ShaderMaster> load(const std::string& path);
+
+    const ShaderObject& object() const { return object_; }
+    const std::vector<PreparedOp>& ops() const { return ops_; }
+    const std::vector<int>& operands() const { return operands_; }
+    // The symbol index of a parameter, or -1.
+    int param(std::string_view name) const;
+
+private:
+    ShaderObject object_;
+    std::vector<PreparedOp> ops_;
+    std::vector<int> operands_;
+};
+
+// A parameter value given by the host: uniform (one value) or varying (one
+// per point of the grids it will shade, component planes).
+struct ParamValue {
+    bool varying = false;
+    int npoints = 1;
+    std::vector<float> floats;
+    std::vector<std::string> strings;
+};
+
+class ShaderInstance {
+public:
+    explicit ShaderInstance(std::shared_ptr<const ShaderMaster> master);
+
+    // Uniform values: the components of every element, in order. Throws
+    // UsageError for an unknown name or a wrong count or type.
+    void set_param(std::string_view name, std::vector<float> values);
+    void set_param(std::string_view name, std::vector<std::string> values);
+    // Varying values for grids of npoints points: component c of element e of
+    // point i at [(e * comps + c) * npoints + i]. The parameter must be varying.
+    void set_varying_param(std::string_view name, std::vector<float> planes, int npoints);
+
+    const ShaderMaster& master() const { return *master_; }
+    // The value the host bound to a parameter symbol, or null (the default applies).
+    const ParamValue* bound(int symbol) const;
+
+private:
+    std::shared_ptr<const ShaderMaster> master_;
+    std::vector<std::unique_ptr<ParamValue>> values_;  // per symbol
+
+    int checked_param(std::string_view name, size_t count, bool strings) const;
+};
+
+}  // namespace sheen
