@@ -14,6 +14,7 @@
 // range reaches them, is covered alike). Two-argument functions sweep the
 // square grid of two such sets.
 #include "kernel_table.h"
+#include "kernel_testing.h"
 
 #include <hwy/targets.h>
 
@@ -67,14 +68,6 @@ double ulp_error(float got, double ref) {
     return std::fabs(double(got) - ref) / std::ldexp(1.0, e - 23);
 }
 
-struct NullServices : sheen::KernelServices {
-    void error(const KernelContext&, const std::string& m) override { std::fprintf(stderr, "error: %s\n", m.c_str()); }
-    void print(const std::string&) override {}
-    bool space_matrix(sheen::ustring, sheen::ustring, float*) override { return false; }
-    void clipping(float&, float&) override {}
-    const Arg* global(std::string_view) override { return nullptr; }
-    float random01() override { return 0.f; }
-};
 
 // Runs the kernel for a float function of the inputs over every point.
 std::vector<float> run(const std::string& op, std::vector<std::vector<float>>& inputs, MathMode mode) {
@@ -91,7 +84,7 @@ std::vector<float> run(const std::string& op, std::vector<std::vector<float>>& i
     }
     sheen::Kernel kernel = sheen::KernelTable::standard().find(op, types);
     if (!kernel) std::abort();
-    NullServices services;
+    sheen::testing::TestServices services;
     KernelContext ctx;
     ctx.args = args.data();
     ctx.nargs = int(args.size());

@@ -74,9 +74,11 @@ bool is_invalid_byte(unsigned char c) {
 }
 
 // Copies raw with CRLF as LF, and a lone CR, a NUL or another control byte as
-// a space (reporting the first bad byte of each line), and adds a missing
-// final newline (Wave warns about it). No byte moves to another line or
-// column, so positions stay the source's.
+// a space (reporting the first bad byte of each line). Ends the text with a
+// newline that no backslash continues: Wave warns when the final newline is
+// missing, and crashes on a directive that the end of the file cuts short (as
+// in a last line `#ifdef \`). No byte moves to another line or column, so
+// positions stay the source's.
 std::string clean_bytes(std::string_view raw, int file, Diagnostics& diags) {
     std::string text;
     text.reserve(raw.size() + 1);
@@ -103,12 +105,13 @@ std::string clean_bytes(std::string_view raw, int file, Diagnostics& diags) {
             ++col;
         }
     }
-    if (!text.empty() && text.back() != '\n') text += '\n';
+    if (!text.empty() && (text.back() != '\n' || text.ends_with("\\\n") || text.ends_with("?\?/\n"))) text += '\n';
     return text;
 }
 
 bool is_hex_run(std::string_view s, size_t n) {
-    return s.size() >= n && std::all_of(s.begin(), s.begin() + n, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+    auto is_hex = [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; };
+    return s.size() >= n && std::all_of(s.begin(), s.begin() + n, is_hex);
 }
 
 // Whether s (the text after a backslash) starts with an escape that Wave's
@@ -288,9 +291,14 @@ private:
     std::string prev_text_;
 };
 
+// Wave's IS_CATEGORY, without the mix of two enumerations that C++20 deprecates.
+bool is_category(wave::token_id id, wave::token_category category) {
+    return (unsigned(id) & unsigned(wave::TokenTypeMask)) == unsigned(category);
+}
+
 bool is_layout(wave::token_id id) {
-    return IS_CATEGORY(id, wave::WhiteSpaceTokenType) || IS_CATEGORY(id, wave::EOLTokenType) ||
-           IS_CATEGORY(id, wave::EOFTokenType) || id == wave::T_PLACEMARKER;
+    return is_category(id, wave::WhiteSpaceTokenType) || is_category(id, wave::EOLTokenType) ||
+           is_category(id, wave::EOFTokenType) || id == wave::T_PLACEMARKER;
 }
 
 // --- One run of the preprocessor ------------------------------------------
@@ -323,12 +331,13 @@ public:
 
     // Writes one token that Wave produced.
     void emit(const Token& token, Writer& out) {
+        last_error_.clear();
         wave::token_id id = wave::token_id(token);
         if (is_layout(id)) return;
         SourceLoc at = loc(token.get_position());
         if (at.file < 0) at = last_call_;  // the body of a -D or built-in macro has no file
         std::string text = restore_backslashes(token.get_value().c_str());
-        if (IS_CATEGORY(id, wave::UnknownTokenType) && text == "\"") {
+        if (is_category(id, wave::UnknownTokenType) && text == "\"") {
             diags_.error(at, "missing terminating \" character");
             return;
         }
@@ -357,8 +366,14 @@ public:
         return false;
     }
 
-    void entered(const std::string& path) { include_stack_.push_back(path); }
-    void left() { include_stack_.pop_back(); }
+    void entered(const std::string& path) {
+        include_stack_.push_back(path);
+        last_error_.clear();
+    }
+    void left() {
+        include_stack_.pop_back();
+        last_error_.clear();
+    }
 
     // Returns true to have Wave skip the directive: a #pragma.
     bool directive(const Token& token) {
@@ -398,8 +413,14 @@ public:
                                                          kMaxIncludeDepth, last_include_));
             throw Abort{};
         }
+        // The same error again with nothing done in between: Wave is stuck (it
+        // is, on `#if defined` without a name).
+        std::string error = fmt::format("{}:{}:{}:{}", e.file_name(), e.line_no(), e.column_no(), e.description());
+        if (error == last_error_) throw Abort{};
+        last_error_ = error;
         report(e);
-        if (!e.is_recoverable()) throw Abort{};
+        // Wave can loop on its own errors where the loop in run() never sees them.
+        if (!e.is_recoverable() || diags_.too_many_errors()) throw Abort{};
     }
 
     // Wave cannot go on after its lexer failed (it would hand out the last
@@ -414,7 +435,7 @@ public:
     void report(const wave::cpplexer::cpplexer_exception& e) {
         std::string_view what = e.description();
         if (what.find("Unterminated 'C' style comment") != std::string_view::npos)
-            diags_.error(comment_start(e.file_name()), "unterminated /* comment");
+            diags_.error(comment_start(), "unterminated /* comment");
         else
             diags_.error(loc(e.file_name(), int(e.line_no()), int(e.column_no())), message(what));
     }
@@ -469,14 +490,14 @@ private:
         return rest.empty() ? "#pragma" : "#pragma " + std::string(rest);
     }
 
-    // Where the unterminated comment in file starts: after the last token that
-    // Wave's lexer reads there (Wave reports the end of the file).
-    SourceLoc comment_start(const std::string& name) {
-        SourceFile& file = files_.at(name);
+    // Where the unterminated comment in the file being read starts: after the
+    // last token that Wave's lexer reads there (Wave reports the end of the
+    // file, under the name a #line may have given it).
+    SourceLoc comment_start() {
+        SourceFile& file = files_.at(include_stack_.back());
         int line = 1, col = 1;
         try {
-            for (LexIterator t(file.text.begin(), file.text.end(), Position(name.c_str()), kLanguage), end; t != end;
-                 ++t) {
+            for (LexIterator t(file.text.begin(), file.text.end(), Position(), kLanguage), end; t != end; ++t) {
                 line = int((*t).get_position().get_line());
                 col = int((*t).get_position().get_column());
                 for (char c : std::string_view((*t).get_value().c_str())) {
@@ -511,6 +532,7 @@ private:
     std::string directive_file_, directive_text_;
     std::string last_include_;
     bool include_error_reported_ = false;
+    std::string last_error_;  // the last error Wave reported, until a token or a file comes
     SourceLoc last_call_;  // the last macro invocation in a file
 };
 
@@ -595,7 +617,8 @@ struct ReadThroughSession {
                                      iter_ctx.filename.c_str(), act_pos);
                 return;
             }
-            iter_ctx.first = iterator_type(file->text.begin(), file->text.end(), PositionT(iter_ctx.filename), language);
+            iter_ctx.first =
+                iterator_type(file->text.begin(), file->text.end(), PositionT(iter_ctx.filename), language);
             iter_ctx.last = iterator_type();
         }
     };

@@ -40,7 +40,7 @@ public:
         std::ofstream(p, std::ios::binary) << text;
         return p.string();
     }
-    std::string path(const std::string& name = "") const { return name.empty() ? path_.string() : (path_ / name).string(); }
+    std::string path(const std::string& name) const { return (path_ / name).string(); }
 
 private:
     fs::path path_;
@@ -82,7 +82,8 @@ std::string where(const std::string& out, const std::string& token, int nth = 0)
             bool starts = at == 0 || !is_word(l.text[at - 1]) || !is_word(token.front());
             size_t end = at + token.size();
             bool ends = end == l.text.size() || !is_word(l.text[end]) || !is_word(token.back());
-            if (starts && ends && nth-- == 0) return l.file + ":" + std::to_string(l.line) + ":" + std::to_string(at + 1);
+            if (starts && ends && nth-- == 0)
+                return l.file + ":" + std::to_string(l.line) + ":" + std::to_string(at + 1);
         }
     }
     return "not found";
@@ -201,7 +202,7 @@ TEST(Preprocess, QuotedIncludeSearchesTheIncludingFilesDirectory) {
     dir.write("sub/y.h", "in_y\n");
     dir.write("y.h", "wrong_y\n");
     fs::path cwd = fs::current_path();
-    fs::current_path(dir.path());
+    fs::current_path(dir.path("."));
     Preprocessor pp;
     auto out = pp.text("#include \"sub/x.h\"\nafter\n", "main.sl");
     fs::current_path(cwd);
@@ -412,6 +413,14 @@ TEST(Preprocess, RecoversToReportSeveralErrors) {
     EXPECT_EQ(tokens_of(*out), "x");
 }
 
+TEST(Preprocess, DefinedWithoutANameIsAnErrorNotAHang) {
+    Preprocessor pp;
+    pp.text("#if defined\nx\n#endif\n");
+    EXPECT_NE(pp.log.str().find("test.sl:1:1: error: ill formed preprocessor expression"), std::string::npos)
+        << pp.log.str();
+    EXPECT_EQ(pp.diags.error_count(), 1);
+}
+
 TEST(Preprocess, CrlfAndNoFinalNewline) {
     Preprocessor pp;
     auto out = pp.text("a\r\n  b\r\n#define M 1\r\nc M");
@@ -461,6 +470,12 @@ TEST(Preprocess, UnterminatedCommentInAHeader) {
     EXPECT_FALSE(pp.file(main));
     EXPECT_NE(pp.log.str().find(dir.path("h.h") + ":1:11: error: unterminated /* comment"), std::string::npos)
         << pp.log.str();
+}
+
+TEST(Preprocess, UnterminatedCommentAfterALineDirective) {
+    Preprocessor pp;
+    EXPECT_FALSE(pp.text("#line 10 \"renamed.sl\"\nx /* open\n"));
+    EXPECT_NE(pp.log.str().find("test.sl:2:3: error: unterminated /* comment"), std::string::npos) << pp.log.str();
 }
 
 TEST(Preprocess, UnterminatedStringIsAnError) {

@@ -46,7 +46,7 @@ shopt -s nullglob
 copy_seeds "$seeds/frontend" seed "$fuzz"/corpus-seed/*.sl
 copy_seeds "$seeds/frontend" shared "$shared"/seed-shaders/*.sl "$shared"/seed-shaders/*.h
 copy_seeds "$seeds/frontend" stdlib "$root"/stdlib/*.sl
-copy_seeds "$seeds/object" seed "$fuzz"/corpus-seed/*.slo
+copy_seeds "$seeds/object" seed "$fuzz"/corpus-seed/*.object
 copy_seeds "$seeds/object" stdlib "$build"/shaders/*.slo
 
 export UBSAN_OPTIONS=print_stacktrace=1

@@ -81,6 +81,16 @@ public:
     virtual const Arg* global(std::string_view name) = 0;
     // A new uniform random number in [0, 1) per call (random()).
     virtual float random01() = 0;
+    // A warning at the instruction's source line, printed once per
+    // instruction and message (a missing texture, a host without bake()).
+    virtual void warning(const KernelContext&, const std::string& message) = 0;
+    // Host data for attribute(), option() and rendererinfo() (kind is the
+    // function's name): writes a value of `type` (floats or strings, every
+    // element) and returns true, or returns false when the host has no such
+    // datum or it is of another type.
+    virtual bool query(std::string_view kind, ustring name, TypeDesc type, float* floats, ustring* strings) = 0;
+    // The name of the running shader (shadername()).
+    virtual ustring shader_name() = 0;
 };
 
 struct KernelContext {
@@ -95,6 +105,7 @@ struct KernelContext {
     Arg& arg(int i) const { return args[i]; }
     int npoints() const { return mask.npoints; }
     void error(const std::string& message) const { services->error(*this, message); }
+    void warning(const std::string& message) const { services->warning(*this, message); }
 };
 
 using Kernel = void (*)(KernelContext&);

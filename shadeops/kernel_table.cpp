@@ -77,6 +77,7 @@ const KernelTable& KernelTable::standard() {
         register_geometry_kernels(t);
         register_string_kernels(t);
         register_derivative_kernels(t);
+        register_host_kernels(t);
         return t;
     }();
     return table;

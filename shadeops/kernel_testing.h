@@ -1,6 +1,6 @@
 // Helpers for unit tests of kernels: operands held in vectors, a services
 // object that records errors and printf output, and a one-call runner.
-// Only *_test.cpp files include this.
+// Only tests and measurement programs (bench/) include this.
 #pragma once
 
 #include "kernel.h"
@@ -74,7 +74,8 @@ struct TestArg {
 
 class TestServices : public KernelServices {
 public:
-    std::vector<std::string> errors, printed;
+    std::vector<std::string> errors, warnings, printed;
+    std::map<std::string, std::vector<float>> queries;  // "kind:name" -> value
     std::map<std::pair<std::string, std::string>, std::vector<float>> spaces;  // (from, to) -> matrix
     std::map<std::string, Arg> globals;
     float near_plane = 0.1f, far_plane = 1000.f;
@@ -97,6 +98,15 @@ public:
         auto it = globals.find(std::string(name));
         return it == globals.end() ? nullptr : &it->second;
     }
+    void warning(const KernelContext&, const std::string& message) override { warnings.push_back(message); }
+    bool query(std::string_view kind, ustring name, TypeDesc type, float* floats, ustring*) override {
+        auto it = queries.find(std::string(kind) + ":" + *name);
+        if (it == queries.end() || it->second.size() != size_t(type.components() * std::max(1, type.arraylen)))
+            return false;
+        std::copy(it->second.begin(), it->second.end(), floats);
+        return true;
+    }
+    ustring shader_name() override { return intern("test"); }
     float random01() override {
         seed = seed * 1664525u + 1013904223u;
         return float(seed >> 8) * (1.f / 16777216.f);

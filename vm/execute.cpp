@@ -477,6 +477,29 @@ float Execution::random01() {
     return float(random_state_ >> 8) * (1.f / 16777216.f);
 }
 
+void Execution::warning(const KernelContext& ctx, const std::string& message) {
+    const Instruction& ins = ctx.ins ? *ctx.ins : *current_;
+    if (!warned_.emplace(&ins, message).second) return;
+    const std::string& file = ins.file < int(object_.source_files.size()) ? object_.source_files[size_t(ins.file)] : "";
+    host_.warning(RuntimeError{file, ins.line, message});
+}
+
+// A host datum converted to the type the shader asks for; false when the
+// host has none or it does not fit (a string for a float, 2 numbers for a point).
+bool Execution::query(std::string_view kind, ustring name, TypeDesc type, float* floats, ustring* strings) {
+    HostValue v;
+    if (!host_.query(std::string(kind), *name, v)) return false;
+    size_t elements = size_t(std::max(1, type.arraylen));
+    if (type.base == BaseType::String) {
+        if (v.strings.size() != elements) return false;
+        for (size_t e = 0; e < elements; ++e) strings[e] = intern(v.strings[e]);
+        return true;
+    }
+    if (v.floats.size() != elements * size_t(type.components())) return false;
+    std::copy(v.floats.begin(), v.floats.end(), floats);
+    return true;
+}
+
 const Arg* Execution::value(std::string_view name) const {
     for (size_t i = 0; i < object_.symbols.size(); ++i) {
         const Symbol& s = object_.symbols[i];

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <set>
 #include <string_view>
 #include <vector>
 
@@ -74,6 +75,7 @@ private:
     const Instruction* current_ = nullptr;
     bool stopped_ = false, nan_reported_ = false;
     int errors_ = 0;
+    std::set<std::pair<const Instruction*, std::string>> warned_;  // warnings are given once
     uint32_t random_state_ = 0x9e3779b9u;
 
     void allocate();
@@ -101,6 +103,9 @@ private:
     void clipping(float& near, float& far) override { host_.clipping(near, far); }
     const Arg* global(std::string_view name) override;
     float random01() override;
+    void warning(const KernelContext& ctx, const std::string& message) override;
+    bool query(std::string_view kind, ustring name, TypeDesc type, float* floats, ustring* strings) override;
+    ustring shader_name() override { return intern(object_.name); }
 };
 
 }  // namespace sheen

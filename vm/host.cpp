@@ -1,5 +1,7 @@
 #include "host.h"
 
+#include <sheen/version.h>
+
 #include <cstdio>
 #include <iostream>
 
@@ -24,6 +26,21 @@ Matrix multiply(const Matrix& a, const Matrix& b) {
 DefaultHost::DefaultHost() {
     for (const char* name : {"current", "camera", "world", "object", "shader"}) spaces_[name] = kIdentity;
     set_resolution(640, 640);
+    data_["rendererinfo:renderer"] = HostValue{{}, {"Sheen"}};
+    data_["rendererinfo:version"] =
+        HostValue{{SHEEN_VERSION_MAJOR, SHEEN_VERSION_MINOR, SHEEN_VERSION_PATCH, 0}, {}};
+    data_["rendererinfo:versionstring"] = HostValue{{}, {SHEEN_VERSION_STRING}};
+}
+
+bool DefaultHost::query(const std::string& kind, const std::string& name, HostValue& value) {
+    auto it = data_.find(kind + ":" + name);
+    if (it == data_.end()) return false;
+    value = it->second;
+    return true;
+}
+
+void DefaultHost::warning(const RuntimeError& w) {
+    std::cerr << w.file << ':' << w.line << ": warning: " << w.message << '\n';
 }
 
 // camera -> screen: a 90-degree perspective, depth mapped to [0,1] between

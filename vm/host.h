@@ -3,11 +3,20 @@
 // errors. Lights, textures and rays join this interface with their issues.
 #pragma once
 
+#include <sheen/typedesc.h>
+
 #include <array>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace sheen {
+
+// A value of host data: numbers (every component of every element) or strings.
+struct HostValue {
+    std::vector<float> floats;
+    std::vector<std::string> strings;
+};
 
 struct RuntimeError {
     std::string file;  // the shader's source file
@@ -22,6 +31,11 @@ public:
     virtual void print(const std::string& text) = 0;
     // A run-time error of a shader, with its source position.
     virtual void error(const RuntimeError& e) = 0;
+    // A warning of a shader (a texture the host cannot read, ...).
+    virtual void warning(const RuntimeError& w) = 0;
+    // The data attribute(), option() and rendererinfo() return: `kind` is the
+    // function's name. False when the host has no such datum.
+    virtual bool query(const std::string& kind, const std::string& name, HostValue& value) = 0;
     // The matrix taking points from "current" space to `space`, row-major with
     // points as row vectors (p' = p * M); false if the host knows no such space.
     virtual bool current_to(const std::string& space, std::array<float, 16>& m) = 0;
@@ -42,9 +56,15 @@ public:
     }
     void set_resolution(int xres, int yres);
     void set_clipping(float near, float far) { near_ = near, far_ = far; }
+    // What attribute("name", v) and option("name", v) find.
+    void set_attribute(const std::string& name, HostValue v) { data_["attribute:" + name] = std::move(v); }
+    void set_option(const std::string& name, HostValue v) { data_["option:" + name] = std::move(v); }
 
     void print(const std::string& text) override;
     void error(const RuntimeError& e) override;
+    void warning(const RuntimeError& w) override;
+    // rendererinfo gives "renderer" ("Sheen"), "version" (4 numbers) and "versionstring".
+    bool query(const std::string& kind, const std::string& name, HostValue& value) override;
     bool current_to(const std::string& space, std::array<float, 16>& m) override;
     void clipping(float& near, float& far) override { near = near_, far = far_; }
 
@@ -52,6 +72,8 @@ public:
 
 private:
     std::map<std::string, std::array<float, 16>> spaces_;
+    std::map<std::string, HostValue> data_;  // "kind:name"
+
     float near_ = 0.1f, far_ = 1000.f;
     int errors_ = 0;
 };
