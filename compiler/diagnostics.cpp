@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 namespace sheen {
@@ -105,13 +104,7 @@ void Diagnostics::print(Severity sev, SourceLoc loc, const std::string& message)
 }
 
 void Diagnostics::flush() {
-    // Files in the order they first appear, then lines and columns.
-    std::map<int, size_t> file_order;
-    for (const Held& h : held_) file_order.emplace(h.loc.file, file_order.size());
-    std::stable_sort(held_.begin(), held_.end(), [&](const Held& a, const Held& b) {
-        return std::make_tuple(file_order[a.loc.file], a.loc.line, a.loc.col) <
-               std::make_tuple(file_order[b.loc.file], b.loc.line, b.loc.col);
-    });
+    std::stable_sort(held_.begin(), held_.end(), [](const Held& a, const Held& b) { return a.loc.order < b.loc.order; });
     for (const Held& h : held_) out_ << h.text;
     held_.clear();
     out_.flush();

@@ -19,6 +19,10 @@ struct SourceLoc {
     int file = -1;
     int line = 0;  // 1-based
     int col = 0;   // 1-based byte column; 0 when unknown
+    // The position in the preprocessed token stream (set by the lexer; 0 for
+    // the preprocessor's own messages), which orders diagnostics as the
+    // source reads even across #line and #include.
+    int order = 0;
 };
 
 // Owns the text of every file the compiler read, so that diagnostics can
@@ -46,7 +50,7 @@ private:
 enum class Severity { Note, Warning, Error };
 
 // Reports go to the stream at once, or, with set_sorted(true), are held
-// and printed by flush() (or on destruction) in source order, so that the
+// and printed by flush() (or on destruction) in stream order, so that the
 // errors of every phase of the compiler read top to bottom. Only the first
 // error of a source line is kept: later ones on that line are most often
 // consequences of the first.

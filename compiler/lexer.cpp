@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <unordered_map>
 
@@ -47,6 +48,7 @@ public:
             skip_space_and_markers();
             if (pos_ >= s_.size()) break;
             Token t;
+            order_ = int(out.size()) + 1;
             t.loc = here();
             if (lex_one(t)) {
                 t.end = here();
@@ -54,6 +56,7 @@ public:
             }
         }
         Token end;
+        order_ = int(out.size()) + 1;
         end.loc = here();
         out.push_back(end);
         return out;
@@ -64,9 +67,10 @@ private:
     Diagnostics& diags_;
     size_t pos_ = 0, line_start_ = 0;
     int file_ = -1, line_ = 1;
+    int order_ = 0;  // the number of the token being lexed, for SourceLoc::order
     bool at_line_start_ = true;
 
-    SourceLoc here() const { return {file_, line_, int(pos_ - line_start_) + 1}; }
+    SourceLoc here() const { return {file_, line_, int(pos_ - line_start_) + 1, order_}; }
     char peek(size_t k = 0) const { return pos_ + k < s_.size() ? s_[pos_ + k] : '\0'; }
 
     void newline() {
@@ -169,6 +173,8 @@ private:
         t.kind = Tok::Number;
         t.text = s_.substr(b, pos_ - b);
         t.number = std::strtod(t.text.c_str(), nullptr);
+        if (std::isinf(float(t.number)))
+            diags_.warning(t.loc, fmt::format("{} is too large for a float: it becomes infinity", t.text));
         if (is_ident_char(peek())) {
             diags_.error(here(), fmt::format("invalid suffix '{}' on number", peek()));
             while (is_ident_char(peek())) ++pos_;

@@ -1,6 +1,7 @@
 #include "lower.h"
 
 #include "bind_args.h"
+#include "const_eval.h"
 #include "globals.h"
 #include "registry.h"
 
@@ -178,14 +179,23 @@ private:
         Symbol& s = obj_.symbols[id];
         if (!p.init) return;
         std::string space;
-        if (fold_constant(*p.init, p.type, s.value, &space)) {
+        if (literal_value(*p.init, p.type, s.value, &space)) {
             s.space = space;
             return;
         }
         s.value = ConstValue{};
-        s.init_begin = here();
+        int begin = here();
         loc_ = p.init->loc;
         init_variable(p, id);
+        ConstValue folded;
+        if (evaluate_constant(obj_, begin, here(), id, folded)) {
+            // A default computed from constants is stored as its value (sltell
+            // shows it; the instance needs no init code).
+            obj_.code.resize(size_t(begin));
+            obj_.symbols[id].value = std::move(folded);
+            return;
+        }
+        obj_.symbols[id].init_begin = begin;
         obj_.symbols[id].init_end = here();
     }
 
@@ -385,7 +395,7 @@ private:
 
     int tuple(const Expr& e, TypeDesc type, const std::string& space) {
         ConstValue folded;
-        if (space.empty() && fold_constant(e, type, folded)) return const_floats(type, folded.floats);
+        if (space.empty() && literal_value(e, type, folded)) return const_floats(type, folded.floats);
         std::vector<int> args;
         int t = temp(type);
         args.push_back(t);

@@ -12,12 +12,12 @@ namespace sheen {
 
 ShaderObject lower(const ShaderDecl& shader, Diagnostics& diags);
 
-// The value of an expression that is constant at compile time: numbers,
-// strings, triples and matrices built from them, arithmetic, and the pure
-// math builtins, converted to type `as` (a float widens to a triple or to
-// a matrix). Returns false when the expression is not constant. A value
-// given in a named space (`point "shader" (0,0,1)`) folds only when `space`
-// can receive the space's name.
-bool fold_constant(const Expr& e, TypeDesc as, ConstValue& out, std::string* space = nullptr);
+// The value of a literal: a number, a string, or a triple, matrix or array
+// written with them, converted to type `as` (a number widens to a triple, or
+// to that multiple of the identity for a matrix). Returns false for anything
+// else. A point-like or matrix literal given in a named space
+// (`point "shader" (0,0,1)`) is a literal only when `space` can receive the
+// space's name: the runtime converts it to "current" when it binds the instance.
+bool literal_value(const Expr& e, TypeDesc as, ConstValue& out, std::string* space = nullptr);
 
 }  // namespace sheen

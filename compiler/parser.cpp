@@ -100,6 +100,17 @@ private:
         default: return describe(tok.kind);
         }
     }
+    // The ';' that ends a statement. A missing one at the end of a line is
+    // reported and taken as written, so that the next line still gets checked.
+    void expect_semicolon(const char* what) {
+        if (accept(Tok::Semicolon)) return;
+        if (p_ > 0 && t_[p_ - 1].end.line < cur().loc.line) {
+            diags_.error(t_[p_ - 1].end, fmt::format("expected ';' {} at the end of the line", what));
+            return;
+        }
+        expected(fmt::format("';' {}", what));
+    }
+
     const Token& expect(Tok k) {
         if (!at(k)) expected(describe(k));
         return advance();
@@ -123,16 +134,18 @@ private:
 
     // ---- recovery ----------------------------------------------------------
 
-    // Skips to the start of the next shader or function definition.
+    // Skips the rest of a broken definition: past its body, or to a shader
+    // keyword outside any parentheses or braces.
     void recover_top_level() {
-        int depth = 0;
+        int parens = 0, braces = 0;
         while (!at(Tok::End)) {
-            if (depth == 0 && (is_shader_keyword(cur().kind) || is_type_keyword(cur().kind))) return;
-            if (at(Tok::LBrace)) ++depth;
-            if (at(Tok::RBrace) && --depth <= 0) {
+            if (parens == 0 && braces == 0 && is_shader_keyword(cur().kind) && ahead(1).kind == Tok::Identifier) return;
+            if (at(Tok::LParen)) ++parens;
+            else if (at(Tok::RParen)) parens = std::max(0, parens - 1);
+            else if (at(Tok::LBrace)) ++braces;
+            else if (at(Tok::RBrace) && --braces <= 0) {
                 advance();
-                depth = 0;
-                continue;
+                return;
             }
             advance();
         }
@@ -401,8 +414,7 @@ private:
         if (starts_declaration()) return declaration();
         auto s = std::make_unique<Stmt>(StmtKind::Expr, loc);
         s->expr = expression();
-        if (!at(Tok::Semicolon)) expected("';'");
-        advance();
+        expect_semicolon("after the expression");
         return s;
     }
 
@@ -488,27 +500,32 @@ private:
             v->storage_written = storage_written;
             v->is_extern = is_extern;
             v->level = function_level_;
-            if (accept(Tok::LBracket)) v->type.arraylen = array_length(is_extern);
-            if (accept(Tok::Assign)) {
-                if (is_extern) fail("an extern declaration cannot have an initializer", v->loc);
-                try {
+            try {
+                if (accept(Tok::LBracket)) v->type.arraylen = array_length(is_extern);
+                if (accept(Tok::Assign)) {
+                    if (is_extern) fail("an extern declaration cannot have an initializer", v->loc);
                     if (at(Tok::LBrace)) {
                         v->init = brace_list();
                         v->init_is_list = true;
                     } else v->init = expression();
-                } catch (SyntaxError&) {
-                    // Keep the variable, so that its uses say nothing more.
-                    v->type = kErrorType;
-                    s->decls.push_back(std::move(v));
-                    skip_to_declaration_end();
-                    return s;
                 }
+                s->decls.push_back(std::move(v));
+                if (!accept(Tok::Comma)) break;
+            } catch (SyntaxError&) {
+                // Keep the variable, so that its uses say nothing more.
+                v->type = kErrorType;
+                v->init.reset();
+                s->decls.push_back(std::move(v));
+                skip_to_declaration_end();
+                return s;
             }
-            s->decls.push_back(std::move(v));
-            if (!accept(Tok::Comma)) break;
         }
-        if (!at(Tok::Semicolon)) expected("';' after the declaration");
-        advance();
+        try {
+            expect_semicolon("after the declaration");
+        } catch (SyntaxError&) {
+            // The variables are declared; what follows them is skipped.
+            skip_to_declaration_end();
+        }
         return s;
     }
 

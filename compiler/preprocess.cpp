@@ -105,7 +105,8 @@ std::string clean_bytes(std::string_view raw, int file, Diagnostics& diags) {
             ++col;
         }
     }
-    if (!text.empty() && (text.back() != '\n' || text.ends_with("\\\n") || text.ends_with("?\?/\n"))) text += '\n';
+    if (!text.empty() && text.back() != '\n') text += '\n';
+    if (text.ends_with("\\\n") || text.ends_with("?\?/\n")) text += '\n';
     return text;
 }
 

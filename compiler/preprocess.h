@@ -6,21 +6,24 @@
 // with \ and " escaped); the first output line always has one. PATH is the
 // main file's path as given, an included file's path as resolved (the
 // directory it was found in joined with the name, e.g. `sub/bake.h`). A
-// token that comes from a line of a file sits at its byte column there.
+// token that comes from a line of a file sits at its byte column there; a
+// short jump forward in the same file is bridged with empty lines.
 //
 // Tokens of a macro expansion keep the positions that Wave gives them:
 // - a token of the macro's replacement list: its place in the #define (so a
 //   diagnostic points into the macro body, on its real line even when the
 //   body is continued with `\` over several lines);
-// - a token of an argument, and the result of `#` and `##`: where the
-//   argument was written in the invocation;
+// - a token of an argument: where it was written in the invocation;
+// - the result of `##`: the place of its left operand (in the body or in the
+//   invocation); of `#`: where the argument starts in the invocation;
 // - __LINE__ and __FILE__: the invocation;
 // - the body of a -D macro or of a predefined one (SHEEN, SHEEN_VERSION,
 //   __STDC_VERSION__...), which has no file: the invocation.
 // So an expansion usually spans several marker-separated lines of output.
 //
-// #pragma is reported as ignored and dropped; #error is an error, #warning a
-// warning. Every file read is registered with the SourceManager.
+// #pragma is reported as ignored and dropped (#pragma once too: headers use
+// include guards); #error is an error, #warning a warning. Every file read
+// is registered with the SourceManager.
 #pragma once
 
 #include "diagnostics.h"

@@ -433,6 +433,16 @@ TEST(Preprocess, CrlfAndNoFinalNewline) {
     EXPECT_EQ(pp.diags.error_count() + pp.diags.warning_count(), 0) << pp.log.str();
 }
 
+TEST(Preprocess, DirectiveCutShortByTheEndOfAFile) {
+    TempDir dir;
+    dir.write("h.h", "#ifdef \\\n");
+    dir.write("trigraph.h", "#ifdef?\?/");
+    std::string main = dir.write("main.sl", "#include \"h.h\"\n#include \"trigraph.h\"\n#undef \\\n");
+    Preprocessor pp;
+    pp.file(main);  // errors, but no crash
+    EXPECT_GT(pp.diags.error_count(), 0);
+}
+
 TEST(Preprocess, NulByteIsAnError) {
     Preprocessor pp;
     auto out = pp.text(std::string("a\0b\nc\n", 6));

@@ -16,13 +16,55 @@ namespace {
 
 // r[i] = f(a[i], b[i]) over one component plane, for every combination of
 // varying and uniform inputs, all points or only the masked ones.
-template <bool AV, bool BV, bool All, class F>
-void plane2(float* __restrict r, const float* __restrict a, const float* __restrict b, const uint8_t* m, int n, F f) {
-    for (int i = 0; i < n; ++i) {
-        float x = f(AV ? a[i] : a[0], BV ? b[i] : b[0]);
-        if constexpr (All) r[i] = x;
-        else r[i] = m[i] ? x : r[i];
+//
+// These loops are the interpreter's inner loops. They are compiled three
+// times: for the x86-64 baseline (SSE2), for AVX2 and for AVX-512, and the
+// best the CPU has is chosen once, at run time (never -march=native). Each
+// loop applies one IEEE operation per lane, so every version gives the same
+// bits; none enables FMA, so nothing is contracted.
+#define SHEEN_PLANE2(NAME, ATTR)                                                                            \
+    template <bool AV, bool BV, bool All, class F>                                                          \
+    ATTR void NAME(float* __restrict r, const float* __restrict a, const float* __restrict b, const uint8_t* m, \
+                   int n, F f) {                                                                            \
+        for (int i = 0; i < n; ++i) {                                                                       \
+            float x = f(AV ? a[i] : a[0], BV ? b[i] : b[0]);                                                \
+            if constexpr (All) r[i] = x;                                                                    \
+            else r[i] = m[i] ? x : r[i];                                                                    \
+        }                                                                                                   \
     }
+SHEEN_PLANE2(plane2_sse2, )
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define SHEEN_CORE_DISPATCH 1
+SHEEN_PLANE2(plane2_avx2, __attribute__((target("avx2"))))
+SHEEN_PLANE2(plane2_avx512, __attribute__((target("avx512f,avx512bw,avx512vl,avx512dq"))))
+#endif
+#undef SHEEN_PLANE2
+
+enum class Isa : uint8_t { Sse2, Avx2, Avx512 };
+
+Isa detect_isa() {
+#ifdef SHEEN_CORE_DISPATCH
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+        __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq"))
+        return Isa::Avx512;
+    if (__builtin_cpu_supports("avx2")) return Isa::Avx2;
+#endif
+    return Isa::Sse2;
+}
+
+const Isa kIsa = detect_isa();
+
+template <bool AV, bool BV, bool All, class F>
+inline void plane2(float* r, const float* a, const float* b, const uint8_t* m, int n, F f) {
+#ifdef SHEEN_CORE_DISPATCH
+    // Short planes stay on the baseline loop: the call is all there is.
+    if (n >= 16) {
+        if (kIsa == Isa::Avx512) return plane2_avx512<AV, BV, All>(r, a, b, m, n, f);
+        if (kIsa == Isa::Avx2) return plane2_avx2<AV, BV, All>(r, a, b, m, n, f);
+    }
+#endif
+    plane2_sse2<AV, BV, All>(r, a, b, m, n, f);
 }
 
 template <bool All, class F>

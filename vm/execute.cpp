@@ -50,6 +50,20 @@ void Execution::allocate() {
             nf += n * size_t(a.comps);
         }
     }
+    // The storage each run resets: every symbol but the varying ones whose
+    // first use writes them whole (ShaderMaster::cleared_each_run), merged
+    // into ranges. Skipping those keeps a run from touching every plane of
+    // every temporary one extra time.
+    cleared_ranges_.clear();
+    for (size_t i = 0; i < object_.symbols.size(); ++i) {
+        const Arg& a = symbols_[i];
+        if (a.type.base == BaseType::String || !master_.cleared_each_run(int(i))) continue;
+        size_t begin = size_t(a.f - floats_.data());
+        size_t end = begin + size_t(a.elements) * size_t(a.npoints) * size_t(a.comps);
+        if (begin == end) continue;
+        if (!cleared_ranges_.empty() && cleared_ranges_.back().second == begin) cleared_ranges_.back().second = end;
+        else cleared_ranges_.emplace_back(begin, end);
+    }
     operand_args_.clear();
     for (int sym : master_.operands()) operand_args_.push_back(symbols_[size_t(sym)]);
     if (options_.check_uninitialized) {
@@ -65,7 +79,7 @@ static void broadcast(const Arg& a, const float* value) {
 }
 
 void Execution::bind_inputs() {
-    std::fill(floats_.begin(), floats_.end(), 0.f);
+    for (auto [begin, end] : cleared_ranges_) std::fill(floats_.begin() + ptrdiff_t(begin), floats_.begin() + ptrdiff_t(end), 0.f);
     std::fill(strings_.begin(), strings_.end(), intern(""));
     for (auto& flags : initialized_) std::fill(flags.begin(), flags.end(), 0);
     for (size_t i = 0; i < object_.symbols.size(); ++i) {
@@ -170,7 +184,11 @@ bool Execution::run(const Grid& grid) {
     errors_ = 0;
     stopped_ = nan_reported_ = false;
     random_state_ = 0x9e3779b9u;
-    levels_.assign(1, Level{std::vector<uint8_t>(size_t(npoints_), 1), npoints_});
+    // The outermost run mask, all points on, is never changed by a run (leave()
+    // stops above it): keep it from one grid to the next of the same size.
+    if (levels_.empty() || levels_[0].bits.size() != size_t(npoints_) || levels_[0].count != npoints_)
+        levels_.assign(1, Level{std::vector<uint8_t>(size_t(npoints_), 1), npoints_});
+    else levels_.resize(1);
     loops_.clear();
     calls_.clear();
     for (size_t i = 0; i < object_.symbols.size(); ++i) {
@@ -203,6 +221,10 @@ void Execution::run_block(int begin, int end) {
         }
         switch (op.kind) {
         case K::Kernel: case K::Missing: run_kernel(pc); ++pc; break;
+        case K::Skip:  // folded into the instruction before: counted as if it ran
+            stats_.point_instructions += op.uniform ? 1 : uint64_t(current().count);
+            ++pc;
+            break;
         case K::If: run_if(pc); pc = op.jump[1]; break;
         case K::Loop: run_loop(pc); pc = op.jump[3]; break;
         case K::Break: case K::Continue: {

@@ -41,6 +41,8 @@ public:
     // The value of a global or parameter after run() (Ci, Oi, P, N, output
     // parameters, ...), or null when the shader has no such variable.
     const Arg* value(std::string_view name) const;
+    // Any symbol's value after run(), by index.
+    const Arg& symbol(int index) const { return symbols_[size_t(index)]; }
     const ExecutionStats& stats() const { return stats_; }
 
 private:
@@ -64,6 +66,7 @@ private:
     GridShape shape_;
     const Grid* grid_ = nullptr;
     std::vector<float> floats_;
+    std::vector<std::pair<size_t, size_t>> cleared_ranges_;  // [begin, end) of floats_ reset before each run
     std::vector<ustring> strings_;
     std::vector<Arg> symbols_;        // one view per symbol
     std::vector<Arg> operand_args_;  // one per operand of every instruction

@@ -26,6 +26,7 @@ struct PreparedOp {
     enum class Kind : uint8_t {
         Kernel, If, Loop, Break, Continue, FunctionCall, Return, Illuminance, Illuminate, Solar, Gather,
         Missing,  // no kernel for these operand types: a run-time error if reached
+        Skip,     // an assign folded into the instruction before it: counted, not run
     };
     Kind kind = Kind::Kernel;
     Kernel kernel = nullptr;
@@ -46,11 +47,20 @@ public:
     const std::vector<int>& operands() const { return operands_; }
     // The symbol index of a parameter, or -1.
     int param(std::string_view name) const;
+    // Whether a symbol's storage must be reset to zero before each run: false
+    // only for a varying local or temporary whose first use, in code order,
+    // is a whole write by a top-level instruction of the main code (which
+    // runs once, for every point, before anything can read the symbol).
+    bool cleared_each_run(int symbol) const { return cleared_[size_t(symbol)] != 0; }
 
 private:
     ShaderObject object_;
     std::vector<PreparedOp> ops_;
     std::vector<int> operands_;
+    std::vector<uint8_t> cleared_;  // per symbol
+
+    void fold_assigns();
+    void find_cleared();
 };
 
 // A parameter value given by the host: uniform (one value) or varying (one

@@ -1,0 +1,240 @@
+// sheen_bench: the interpreter against hand-written C++ on the benchmark
+// shaders (docs/benchmarks.md). For each shader and grid size, three
+// benchmarks run side by side: the interpreted shader (Execution::run on a
+// Grid::unit_square), the per-operation native version and the fused native
+// version (native_kernels.h) over the same SoA planes. After the runs a table
+// gives ns per point (medians when --benchmark_repetitions > 1) and the ratios.
+// The uniform-work shader reports ns per grid.
+#include "execute.h"
+#include "grid.h"
+#include "native_kernels.h"
+#include "shader.h"
+
+#include <benchmark/benchmark.h>
+#include <hwy/highway.h>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#ifndef SHEEN_BENCH_SLO_DIR
+#error "SHEEN_BENCH_SLO_DIR must name the directory of the compiled benchmark shaders"
+#endif
+
+namespace {
+
+using namespace sheen;
+
+struct Size {
+    int nu, nv;
+    int n() const { return nu * nv; }
+};
+const Size kSizes[] = {{1, 1}, {16, 16}, {32, 32}, {64, 64}, {256, 256}};
+
+std::shared_ptr<const ShaderMaster> load(const std::string& name) {
+    static std::map<std::string, std::shared_ptr<const ShaderMaster>> cache;
+    auto& m = cache[name];
+    if (!m) m = ShaderMaster::load(std::string(SHEEN_BENCH_SLO_DIR) + "/" + name + ".slo");
+    return m;
+}
+
+class QuietHost : public DefaultHost {};
+
+// The test patch, with Cs and Os bound per point (planes of ones) so that the
+// interpreter and the native versions read the same arrays.
+Grid make_grid(Size s) {
+    Grid g = Grid::unit_square(s.nu, s.nv);
+    for (const char* c : {"Cs", "Os"}) g.set_varying(c, std::vector<float>(size_t(3 * s.n()), 1.f));
+    return g;
+}
+
+// A grid, its planes as NativeIO, and output planes for the native versions.
+struct Fixture {
+    Grid grid;
+    std::vector<float> ci, oi;
+    bench::NativeIO io;
+
+    explicit Fixture(Size s) : grid(make_grid(s)) {
+        int n = s.n();
+        ci.assign(size_t(3 * n), 0.f);
+        oi.assign(size_t(3 * n), 0.f);
+        io.n = n;
+        auto planes = [&](const char* name, const float** out, int comps) {
+            const Grid::Binding* b = grid.find(name);
+            if (!b || !b->varying) throw std::runtime_error(fmt::format("unit_square binds no varying {}", name));
+            for (int c = 0; c < comps; ++c) out[c] = b->values.data() + size_t(c) * size_t(n);
+        };
+        planes("u", &io.u, 1);
+        planes("v", &io.v, 1);
+        planes("P", io.P, 3);
+        planes("N", io.N, 3);
+        planes("I", io.I, 3);
+        planes("Ng", io.Ng, 3);
+        planes("Os", io.Os, 3);
+        planes("Cs", io.Cs, 3);
+        for (int c = 0; c < 3; ++c) {
+            io.Ci[c] = ci.data() + size_t(c) * size_t(n);
+            io.Oi[c] = oi.data() + size_t(c) * size_t(n);
+        }
+    }
+};
+
+struct ShaderCase {
+    std::string name;  // benchmark label
+    std::string object;
+    void (*fused)(const bench::NativeIO&);
+    void (*perop)(const bench::NativeIO&, bench::Scratch&);
+    int (*scratch)();
+};
+
+const ShaderCase kCases[] = {
+    {"arith", "bench_arith", bench::arith_fused, bench::arith_perop, bench::arith_scratch_planes},
+    {"plastic", "bench_plastic", bench::plastic_fused, bench::plastic_perop, bench::plastic_scratch_planes},
+    {"velvet", "velvet_fixed_light", bench::velvet_fused, bench::velvet_perop, bench::velvet_scratch_planes},
+};
+
+// Largest |interpreted - native| over Ci, so that the table compares equal work.
+double max_difference(const Arg& ci, const std::vector<float>& native, int n) {
+    double worst = 0;
+    for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < n; ++i) worst = std::max(worst, double(std::fabs(ci.at(c, i) - native[size_t(c * n + i)])));
+    return worst;
+}
+
+void interpreted(benchmark::State& state, std::string object, Size size) {
+    ShaderInstance instance(load(object));
+    Grid grid = make_grid(size);
+    QuietHost host;
+    Execution exec(instance, host);
+    if (!exec.run(grid)) state.SkipWithError("run-time error");
+    for (auto _ : state) {
+        exec.run(grid);
+        benchmark::ClobberMemory();
+    }
+    state.counters["points"] = size.n();
+}
+
+void native(benchmark::State& state, const ShaderCase* sc, bool fused, Size size) {
+    Fixture fx(size);
+    bench::Scratch scratch(size.n(), sc->scratch());
+    for (auto _ : state) {
+        if (fused) sc->fused(fx.io);
+        else sc->perop(fx.io, scratch);
+        benchmark::ClobberMemory();
+    }
+    state.counters["points"] = size.n();
+}
+
+// Records each benchmark's time per iteration (the median when repeated).
+class TableReporter : public benchmark::ConsoleReporter {
+public:
+    std::map<std::string, double> ns;  // benchmark name -> ns per iteration
+
+    void ReportRuns(const std::vector<Run>& runs) override {
+        ConsoleReporter::ReportRuns(runs);
+        for (const Run& r : runs) {
+            if (r.error_occurred) continue;
+            std::string name = r.run_name.str();
+            bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+            if (r.run_type == Run::RT_Aggregate && !median) continue;
+            double t = r.GetAdjustedRealTime() * benchmark::GetTimeUnitMultiplier(benchmark::kNanosecond) /
+                       benchmark::GetTimeUnitMultiplier(r.time_unit);
+            if (median || !medians_.count(name)) ns[name] = t;
+            if (median) medians_[name] = true;
+        }
+    }
+
+private:
+    std::map<std::string, bool> medians_;
+};
+
+std::string bench_name(const std::string& shader, const char* kind, Size s) {
+    return fmt::format("{}/{}/{}x{}", shader, kind, s.nu, s.nv);
+}
+
+void print_table(const TableReporter& rep) {
+    auto get = [&](const std::string& name) {
+        auto it = rep.ns.find(name);
+        return it == rep.ns.end() ? NAN : it->second;
+    };
+    std::printf("\nns per point (medians when repeated); ratios: interpreted / native\n");
+    std::printf("%-8s %9s %10s %10s %10s %10s %10s\n", "shader", "points", "interp", "per-op", "fused", "int/perop",
+                "int/fused");
+    for (const ShaderCase& sc : kCases)
+        for (Size s : kSizes) {
+            double n = s.n();
+            double in = get(bench_name(sc.name, "interp", s)) / n, po = get(bench_name(sc.name, "perop", s)) / n,
+                   fu = get(bench_name(sc.name, "fused", s)) / n;
+            std::printf("%-8s %9d %10.2f %10.2f %10.2f %10.2f %10.2f\n", sc.name.c_str(), s.n(), in, po, fu, in / po,
+                        in / fu);
+        }
+    std::printf("\nuniform-work shader: ns per grid (must not grow with the grid)\n");
+    for (Size s : kSizes) {
+        double in = get(bench_name("uniform", "interp", s));
+        std::printf("%-8s %9d %10.1f ns/grid %10.3f ns/point\n", "uniform", s.n(), in, in / s.n());
+    }
+    std::printf("\nnull shader (Oi = 1; Ci = color(u, v, 0)): ns per point\n");
+    for (Size s : kSizes) {
+        double in = get(bench_name("null", "interp", s));
+        std::printf("%-8s %9d %10.2f\n", "null", s.n(), in / s.n());
+    }
+}
+
+void check_outputs() {
+    Size s{32, 32};
+    for (const ShaderCase& sc : kCases) {
+        ShaderInstance instance(load(sc.object));
+        Grid grid = make_grid(s);
+        QuietHost host;
+        Execution exec(instance, host);
+        exec.run(grid);
+        Fixture fx(s);
+        bench::Scratch scratch(s.n(), sc.scratch());
+        sc.perop(fx.io, scratch);
+        double dp = max_difference(*exec.value("Ci"), fx.ci, s.n());
+        sc.fused(fx.io);
+        double df = max_difference(*exec.value("Ci"), fx.ci, s.n());
+        std::printf("check %-8s max |Ci interp - native|: per-op %.3g, fused %.3g\n", sc.name.c_str(), dp, df);
+    }
+    std::printf("native loops compiled for: %s\n", bench::native_isa());
+    int64_t targets = hwy::SupportedTargets() & HWY_TARGETS;
+    std::printf("Highway target dispatched (noise, fast math): %s\n", hwy::TargetName(targets & -targets));
+    std::printf("operator kernels (kernels_core.cpp): %s\n",
+                __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                        __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq")
+                    ? "AVX-512"
+                    : __builtin_cpu_supports("avx2") ? "AVX2" : "SSE2");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    for (const ShaderCase& sc : kCases)
+        for (Size s : kSizes) {
+            benchmark::RegisterBenchmark(bench_name(sc.name, "interp", s).c_str(), interpreted, sc.object, s)
+                ->Unit(benchmark::kNanosecond);
+            benchmark::RegisterBenchmark(bench_name(sc.name, "perop", s).c_str(), native, &sc, false, s)
+                ->Unit(benchmark::kNanosecond);
+            benchmark::RegisterBenchmark(bench_name(sc.name, "fused", s).c_str(), native, &sc, true, s)
+                ->Unit(benchmark::kNanosecond);
+        }
+    for (Size s : kSizes)
+        benchmark::RegisterBenchmark(bench_name("uniform", "interp", s).c_str(), interpreted, std::string("bench_uniform"), s)
+            ->Unit(benchmark::kNanosecond);
+    for (Size s : kSizes)
+        benchmark::RegisterBenchmark(bench_name("null", "interp", s).c_str(), interpreted, std::string("bench_null"), s)
+            ->Unit(benchmark::kNanosecond);
+
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    check_outputs();
+    TableReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    print_table(reporter);
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,4 @@
+Surface cs()
+{
+    Ci = 1;
+}

@@ -1,0 +1,6 @@
+#include "helpers.h"
+
+surface hdr()
+{
+    Ci = brighten(Cs);
+}

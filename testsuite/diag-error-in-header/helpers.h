@@ -1,0 +1,5 @@
+/* helpers with a mistake */
+color brighten(color c)
+{
+    return c * factor;
+}

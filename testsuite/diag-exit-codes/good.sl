@@ -1,0 +1,1 @@
+surface good() { Ci = 1; }

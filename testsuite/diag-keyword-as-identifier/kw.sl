@@ -1,0 +1,5 @@
+surface kw()
+{
+    float color = 1;
+    Ci = 1;
+}

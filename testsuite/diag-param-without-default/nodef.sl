@@ -1,0 +1,4 @@
+surface nodef(float Kd = 1; float Ks)
+{
+    Ci = Kd * Ks;
+}

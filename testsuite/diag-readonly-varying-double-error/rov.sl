@@ -1,0 +1,4 @@
+surface rov()
+{
+    E = P;
+}

@@ -1,0 +1,2 @@
+surface one() { Ci = 1; }
+surface two() { Ci = 0; }

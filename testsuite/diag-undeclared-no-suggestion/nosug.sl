@@ -1,0 +1,4 @@
+surface nosug()
+{
+    Ci = zzqqxx;
+}

@@ -1,0 +1,5 @@
+surface unk()
+{
+    Ci = frobnicate(1, 2);
+    Oi = normalise(N);
+}

@@ -1,0 +1,1 @@
+surface a() { Ci = 1; }

@@ -1,0 +1,1 @@
+surface b() { Ci = 0; }

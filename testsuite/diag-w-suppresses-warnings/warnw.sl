@@ -1,0 +1,7 @@
+light warnw(output float shadowed = 0)
+{
+    illuminate(P) {
+        shadowed = s;
+        Cl = 1;
+    }
+}

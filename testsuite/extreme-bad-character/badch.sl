@@ -1,0 +1,5 @@
+surface badch()
+{
+    Ci = 1 @ 2;
+    Oi = `x`;
+}

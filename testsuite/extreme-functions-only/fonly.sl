@@ -1,0 +1,1 @@
+float sqr(float x) { return x * x; }

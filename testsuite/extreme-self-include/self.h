@@ -1,0 +1,2 @@
+#include "self.h"
+float f(float x) { return x; }

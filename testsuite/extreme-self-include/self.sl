@@ -1,0 +1,2 @@
+#include "self.h"
+surface self() { Ci = 1; }

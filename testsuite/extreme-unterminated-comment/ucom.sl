@@ -1,0 +1,6 @@
+surface ucom()
+{
+    Ci = 1;
+    /* this comment never ends
+    Oi = 1;
+}

@@ -1,0 +1,4 @@
+surface ustr(string name = "abc)
+{
+    Ci = 1;
+}

@@ -1,0 +1,4 @@
+#ifndef NEEDED
+#error NEEDED must be defined
+#endif
+surface err() { }

@@ -1,0 +1,4 @@
+/* header */ #include "k.h"
+surface iac(float k = KK)
+{
+}

@@ -1,0 +1,1 @@
+#define KK 9

@@ -1,0 +1,1 @@
+#define LIBK 3

@@ -1,0 +1,1 @@
+#define OTHERJ 4

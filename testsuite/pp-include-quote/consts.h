@@ -1,0 +1,2 @@
+#define KVALUE 0.25
+float sqr(float x) { return x * x; }

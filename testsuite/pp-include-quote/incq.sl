@@ -1,0 +1,6 @@
+#include "consts.h"
+
+surface incq(float k = KVALUE)
+{
+    Ci = sqr(k);
+}

@@ -1,0 +1,2 @@
+#include <nosuch/header.h>
+surface mia() { }

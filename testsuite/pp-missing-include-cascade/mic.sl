@@ -1,0 +1,6 @@
+#include "lib.h"
+
+surface mic(float k = LIBK)
+{
+    Ci = libfunc(k);
+}

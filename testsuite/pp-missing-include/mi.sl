@@ -1,0 +1,6 @@
+#include "entropy.h"
+
+surface mi()
+{
+    Ci = 1;
+}

@@ -1,0 +1,9 @@
+surface empty()
+{
+    ;
+    ;;
+    if (s > 0.5) ; else ;
+    while (t > 2) ;
+    { ; }
+    Ci = 1;;
+}

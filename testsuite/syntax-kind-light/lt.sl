@@ -1,0 +1,5 @@
+light lt(float intensity = 1; color lightcolor = 1; point from = point "shader" (0, 0, 0))
+{
+    illuminate(from)
+        Cl = intensity * lightcolor / (L . L);
+}

@@ -1,0 +1,4 @@
+surface adj(string name = "tex" "ture" ".tx"; string two = "a"
+    "b")
+{
+}

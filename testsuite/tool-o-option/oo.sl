@@ -1,0 +1,1 @@
+surface oo(float Kd = 1) { Ci = Kd; }

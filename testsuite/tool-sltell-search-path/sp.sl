@@ -1,0 +1,1 @@
+surface sp(float Kd = 0.5) { Ci = Kd; }

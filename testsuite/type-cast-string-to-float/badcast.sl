@@ -1,0 +1,5 @@
+surface badcast(string name = "x")
+{
+    float f = float name;
+    Ci = f;
+}

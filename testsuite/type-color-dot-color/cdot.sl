@@ -1,0 +1,4 @@
+surface cdot(float k = 1)
+{
+    Ci = k * (Cs . Os);
+}

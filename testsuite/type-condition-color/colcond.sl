@@ -1,0 +1,7 @@
+surface colcond()
+{
+    if (Cs)
+        Ci = 1;
+    while (P) Ci = 2;
+    Oi = Cs ? Os : 0;
+}

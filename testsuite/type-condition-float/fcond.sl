@@ -1,0 +1,5 @@
+surface fcond(float Kd = 1)
+{
+    if (Kd)
+        Ci = 1;
+}

@@ -1,0 +1,6 @@
+light ciinlight()
+{
+    Ci = 1;
+    illuminate(P)
+        Cl = Cs;
+}

@@ -1,0 +1,6 @@
+imager gimg()
+{
+    Ci = Ci * alpha + xcomp(P);
+    Oi = 1;
+    color c = Cs;
+}

@@ -1,0 +1,6 @@
+volume gvol()
+{
+    Ci = Ci * exp(-length(I));
+    Oi = Oi + ncomps;
+    float x = s;
+}

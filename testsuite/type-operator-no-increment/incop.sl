@@ -1,0 +1,6 @@
+surface incop()
+{
+    float a = 7;
+    a++;
+    Ci = a;
+}

@@ -1,0 +1,7 @@
+light outu(output uniform float shadowed = 0)
+{
+    illuminate(P) {
+        shadowed = s;
+        Cl = 1;
+    }
+}

@@ -1,0 +1,12 @@
+float fact(float n)
+{
+    float r = 1;
+    if (n > 1)
+        r = n * fact(n - 1);
+    return r;
+}
+
+surface recur()
+{
+    Ci = fact(3);
+}

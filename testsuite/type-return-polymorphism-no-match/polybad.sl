@@ -1,0 +1,5 @@
+surface polybad()
+{
+    string sn = noise(P);
+    Ci = 0;
+}
