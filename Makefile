@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps configure build test demo fuzz clean
+.PHONY: all deps configure build test demo bench fuzz clean
 
 all: build
 
@@ -24,6 +24,13 @@ test: build
 
 demo: build
 	bash scripts/demo.sh $(BUILD)
+
+# Measurements (not part of the tests): the interpreter against native C++,
+# the ULP table of the math kernels, the derivative error table.
+bench: build
+	$(BUILD)/bin/ulp_sweep > $(BUILD)/ulp_table.md
+	$(BUILD)/bin/derivative_accuracy > $(BUILD)/derivative_table.md
+	@echo "tables written to $(BUILD)/ulp_table.md and $(BUILD)/derivative_table.md"
 
 # A long fuzzing session of the front end (FUZZ_SECONDS, default 1800).
 fuzz: deps
