@@ -455,7 +455,7 @@ private:
             } else {
                 v = expr(a);
             }
-            if (p && p->kind == ParamKind::Single && !p->output) v = convert(v, p->type);
+            if (p && p->kind == ParamKind::Single && !p->output && !p->type.is_array()) v = convert(v, p->type);
             if (p && p->output) written |= 1u << args.size();
             args.push_back(v);
         }
@@ -592,8 +592,9 @@ void Lowering::infer_storage() {
                 SourceLoc at{-1, ins.line, 0};
                 for (auto& [file, index] : file_index_)
                     if (index == ins.file) at.file = file;
-                diags_.error(at, fmt::format("cannot assign a varying value to uniform variable '{}' (through a "
-                                             "function call with varying arguments)",
+                diags_.error(at, fmt::format("uniform variable '{}' is assigned a value that differs between points "
+                                             "(from a varying argument of a function, or in a loop that some "
+                                             "points leave early); declare it varying",
                                              sym.name.substr(0, sym.name.find('@'))));
             }
         }

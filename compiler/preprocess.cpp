@@ -31,6 +31,11 @@ constexpr int kMaxBlankLines = 8;
 // Stands for a backslash inside string literals while Wave reads them: see
 // protect_unknown_escapes. DEL is rejected in the source, so it is free.
 constexpr char kBackslashStandIn = '\x7f';
+// Ends every text that Wave reads: a final newline (Wave warns without one),
+// then two empty lines, as Wave crashes on a directive that the end of the
+// file cuts short: it runs past its end when a backslash or a // comment takes
+// the last newline (`#ifdef \`, `#undef // x`) and it skips a line or two.
+constexpr char kEndPadding[] = "\n\n\n";
 
 // C99 leaves `and`, `or`, `not`... identifiers (C++ would make them
 // operators) and has long long and variadic macros. Numbers are read as C's
@@ -74,11 +79,9 @@ bool is_invalid_byte(unsigned char c) {
 }
 
 // Copies raw with CRLF as LF, and a lone CR, a NUL or another control byte as
-// a space (reporting the first bad byte of each line). Ends the text with a
-// newline that no backslash continues: Wave warns when the final newline is
-// missing, and crashes on a directive that the end of the file cuts short (as
-// in a last line `#ifdef \`). No byte moves to another line or column, so
-// positions stay the source's.
+// a space (reporting the first bad byte of each line). No byte moves to
+// another line or column, so positions stay the source's. See kEndPadding for
+// the end.
 std::string clean_bytes(std::string_view raw, int file, Diagnostics& diags) {
     std::string text;
     text.reserve(raw.size() + 1);
@@ -105,9 +108,7 @@ std::string clean_bytes(std::string_view raw, int file, Diagnostics& diags) {
             ++col;
         }
     }
-    if (!text.empty() && text.back() != '\n') text += '\n';
-    if (text.ends_with("\\\n") || text.ends_with("?\?/\n")) text += '\n';
-    return text;
+    return text += kEndPadding;
 }
 
 bool is_hex_run(std::string_view s, size_t n) {
@@ -219,9 +220,10 @@ std::vector<int> continuation_shifts(std::string_view text) {
 
 // A file as Wave reads it.
 struct SourceFile {
-    int id = -1;                // in the SourceManager, which has the text as read from disk
-    std::string text;           // see clean_bytes and protect_unknown_escapes
-    std::vector<int> shifts;    // see continuation_shifts
+    int id = -1;              // in the SourceManager, which has the text as read from disk
+    std::string text;         // see clean_bytes and protect_unknown_escapes
+    std::vector<int> shifts;  // see continuation_shifts
+    int end_line = 1;         // where the text ends, before kEndPadding
 
     int shift(int line) const { return line >= 0 && line < int(shifts.size()) ? shifts[line] : 0; }
 };
@@ -317,6 +319,7 @@ public:
         file.text = clean_bytes(raw, file.id, diags_);
         protect_unknown_escapes(file.text);
         file.shifts = continuation_shifts(file.text);
+        file.end_line = int(std::count(raw.begin(), raw.end(), '\n')) + 1;
         return file;
     }
 
@@ -463,7 +466,10 @@ private:
             cached_file_ = it == files_.end() ? nullptr : &it->second;
         }
         if (!cached_file_) return {other_file_id(cached_name_), line, col};
-        if (!renumbered_.count(cached_name_)) col -= cached_file_->shift(line);
+        if (!renumbered_.count(cached_name_)) {
+            col -= cached_file_->shift(line);
+            line = std::min(line, cached_file_->end_line);  // at the end of the file, not in kEndPadding
+        }
         return {cached_file_->id, line, std::max(col, 0)};
     }
 

@@ -374,6 +374,13 @@ TEST(Preprocess, Conditionals) {
     EXPECT_EQ(where(*out, "four"), "test.sl:20:1");
 }
 
+TEST(Preprocess, MissingEndifIsReportedAtTheEndOfTheFile) {
+    Preprocessor pp;
+    pp.text("#if 1\nx\n");
+    EXPECT_NE(pp.log.str().find("test.sl:3:1: error: detected at least one missing #endif"), std::string::npos)
+        << pp.log.str();
+}
+
 TEST(Preprocess, LineDirectiveMovesLaterPositions) {
     Preprocessor pp;
     auto out = pp.text("a\n#line 100 \"other.sl\"\nb\nc\n#line 50\nd\n");
@@ -437,7 +444,9 @@ TEST(Preprocess, DirectiveCutShortByTheEndOfAFile) {
     TempDir dir;
     dir.write("h.h", "#ifdef \\\n");
     dir.write("trigraph.h", "#ifdef?\?/");
-    std::string main = dir.write("main.sl", "#include \"h.h\"\n#include \"trigraph.h\"\n#undef \\\n");
+    dir.write("comment.h", "#ifdef // x\n");
+    std::string main =
+        dir.write("main.sl", "#include \"h.h\"\n#include \"trigraph.h\"\n#include \"comment.h\"\n#undef \\\n");
     Preprocessor pp;
     pp.file(main);  // errors, but no crash
     EXPECT_GT(pp.diags.error_count(), 0);

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 
@@ -40,9 +41,10 @@ std::vector<NamedValues> take_named(std::vector<std::string>& args, const std::s
             rest.push_back(args[i]);
             continue;
         }
+        // Numbers, as many as follow; or else one string.
         NamedValues nv{args[++i], {}};
-        while (i + 1 < args.size() && (args[i + 1].rfind("-", 0) != 0 || is_number(args[i + 1])))
-            nv.values.push_back(args[++i]);
+        while (i + 1 < args.size() && is_number(args[i + 1])) nv.values.push_back(args[++i]);
+        if (nv.values.empty() && i + 1 < args.size()) nv.values.push_back(args[++i]);
         out.push_back(std::move(nv));
     }
     args = std::move(rest);
@@ -74,7 +76,11 @@ void print_value(const std::string& name, const sheen::Arg& a) {
                 line += (line.empty() ? "" : " ") + *a.str(i, e);
                 continue;
             }
-            for (int c = 0; c < a.comps; ++c) line += fmt::format("{}{:.9g}", line.empty() ? "" : " ", a.at(c, i, e));
+            for (int c = 0; c < a.comps; ++c) {
+                float v = a.at(c, i, e);
+                // NaN prints as "nan" whatever its sign bit, on every C library.
+                line += (line.empty() ? "" : " ") + (std::isnan(v) ? std::string("nan") : fmt::format("{:.9g}", v));
+            }
         }
         std::cout << line << '\n';
     }

@@ -214,8 +214,10 @@ void Execution::run_block(int begin, int end) {
         const PreparedOp& op = ops[size_t(pc)];
         const Instruction& ins = object_.code[size_t(pc)];
         if (++stats_.instructions > options_.instruction_budget) {
-            runtime_error(ins, fmt::format("stopped after {} instructions (the instruction budget): is a loop endless?",
-                                           options_.instruction_budget));
+            // Name the innermost loop: that is where the time went.
+            const Instruction& at = loops_.empty() ? ins : object_.code[size_t(loops_.back().pc)];
+            runtime_error(at, fmt::format("stopped after {} instructions (the instruction budget): is a loop endless?",
+                                          options_.instruction_budget));
             stopped_ = true;
             return;
         }
@@ -336,7 +338,7 @@ void Execution::run_loop(int pc) {
     const Arg& cond = symbols_[size_t(object_.code[size_t(pc)].args[0])];
     levels_.push_back(current());
     size_t running = levels_.size() - 1;
-    loops_.push_back({running, running});
+    loops_.push_back({running, running, pc});
     while (!stopped_) {
         run_block(pc + 1, op.jump[1]);
         Level& run = levels_[running];

@@ -53,6 +53,7 @@ private:
     };
     struct LoopFrame {
         size_t running, iteration;  // indices into levels_
+        int pc;                     // the loop instruction, for messages
     };
 
     const ShaderInstance& instance_;
