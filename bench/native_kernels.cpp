@@ -123,8 +123,13 @@ int arith_scratch_planes() { return 2 + 50 + 1; }
 
 void arith_fused(const NativeIO& io) {
     const int n = io.n;
+    // Non-aliasing planes, or GCC keeps the loop scalar (too many alias checks).
+    const float* __restrict u = io.u;
+    const float* __restrict v = io.v;
+    float *__restrict c0 = io.Ci[0], *__restrict c1 = io.Ci[1], *__restrict c2 = io.Ci[2];
+    float *__restrict o0 = io.Oi[0], *__restrict o1 = io.Oi[1], *__restrict o2 = io.Oi[2];
     for (int i = 0; i < n; ++i) {
-        float x = io.u[i], y = io.v[i];
+        float x = u[i], y = v[i];
         // The rounds written out, so that every divisor is a literal (the
         // interpreter's safe division by a non-zero constant is a division).
 #define ROUND(A, B, C) x = x * y + A; y = y * B - x / C;
@@ -132,10 +137,10 @@ void arith_fused(const NativeIO& io) {
         ROUND(0.38f, 0.83f, 7.5f) ROUND(0.22f, 0.79f, 8.5f) ROUND(0.47f, 0.71f, 6.0f) ROUND(0.35f, 0.87f, 9.5f)
         ROUND(0.29f, 0.73f, 5.5f) ROUND(0.41f, 0.85f, 10.0f)
 #undef ROUND
-        io.Oi[0][i] = io.Oi[1][i] = io.Oi[2][i] = 1.f;
-        io.Ci[0][i] = x;
-        io.Ci[1][i] = y;
-        io.Ci[2][i] = x * y;
+        o0[i] = o1[i] = o2[i] = 1.f;
+        c0[i] = x;
+        c1[i] = y;
+        c2[i] = x * y;
     }
 }
 
