@@ -38,3 +38,7 @@ add_dependencies(sheen_bench bench_shaders)
 # that they compute the interpreter's exact values ("the native limit with
 # AVX2" of ../shared/bench-shaders/README.md). Only this benchmark needs AVX2.
 set_source_files_properties(native_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-mavx2;-mfma;-ffp-contract=off")
+
+# The speed of each math kernel in both modes (docs/numerics/math.md).
+add_executable(bench_math bench_math.cpp)
+target_link_libraries(bench_math PRIVATE sheen_shadeops benchmark::benchmark)
