@@ -247,8 +247,9 @@ private:
             emit(s.kind == StmtKind::Break ? "break" : "continue", {const_float(float(s.count))});
             return;
         case StmtKind::Return: {
-            Frame& f = frames_.back();
-            if (s.expr && f.result != kNone) assign(f.result, convert(expr(*s.expr), type_of(f.result)));
+            // By value: lowering the expression may inline calls, which grow frames_.
+            int result = frames_.back().result;
+            if (s.expr && result != kNone) assign(result, convert(expr(*s.expr), type_of(result)));
             loc_ = s.loc;
             emit("return", {});
             return;

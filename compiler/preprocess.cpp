@@ -78,16 +78,33 @@ bool is_invalid_byte(unsigned char c) {
     return (c < 0x20 && c != '\t' && c != '\n' && c != '\v' && c != '\f' && c != '\r') || c == 0x7f;
 }
 
+bool is_identifier_byte(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// The C99 `_Pragma` operator at raw[i], as a whole word. The language has no
+// use for it, and Boost.Wave 1.74 crashes on some malformed uses of it.
+bool is_pragma_operator(std::string_view raw, size_t i) {
+    static constexpr std::string_view word = "_Pragma";
+    return raw.compare(i, word.size(), word) == 0 && (i == 0 || !is_identifier_byte(raw[i - 1])) &&
+           (i + word.size() >= raw.size() || !is_identifier_byte(raw[i + word.size()]));
+}
+
 // Copies raw with CRLF as LF, and a lone CR, a NUL or another control byte as
-// a space (reporting the first bad byte of each line). No byte moves to
-// another line or column, so positions stay the source's. See kEndPadding for
-// the end.
+// a space (reporting the first bad byte of each line); `_Pragma` is reported
+// and blanked. No byte moves to another line or column, so positions stay the
+// source's. See kEndPadding for the end.
 std::string clean_bytes(std::string_view raw, int file, Diagnostics& diags) {
     std::string text;
-    text.reserve(raw.size() + 1);
+    text.reserve(raw.size() + sizeof kEndPadding);
     int line = 1, col = 1;
     bool line_reported = false;
     for (size_t i = 0; i < raw.size(); ++i) {
+        if (is_pragma_operator(raw, i)) {
+            diags.error({file, line, col}, "the _Pragma operator is not supported; use #pragma");
+            text.append(7, ' ');
+            i += 6;
+            col += 7;
+            continue;
+        }
         char c = raw[i];
         if (c == '\r' && i + 1 < raw.size() && raw[i + 1] == '\n') continue;
         if (c == '\r') {
@@ -108,7 +125,8 @@ std::string clean_bytes(std::string_view raw, int file, Diagnostics& diags) {
             ++col;
         }
     }
-    return text += kEndPadding;
+    text += kEndPadding;
+    return text;
 }
 
 bool is_hex_run(std::string_view s, size_t n) {
@@ -313,7 +331,7 @@ public:
     Session(const PreprocessOptions& options, Diagnostics& diags) : options_(options), diags_(diags) {}
 
     // Registers a file's text and prepares it for Wave.
-    SourceFile& add(const std::string& path, std::string raw) {
+    SourceFile& add(const std::string& path, const std::string& raw) {
         SourceFile& file = files_[path];
         file.id = diags_.sources().add(path, raw);
         file.text = clean_bytes(raw, file.id, diags_);
@@ -327,11 +345,11 @@ public:
     SourceFile* load(const std::string& path) {
         if (auto it = files_.find(path); it != files_.end()) return &it->second;
         std::optional<std::string> raw = read_file(path);
-        return raw ? &add(path, std::move(*raw)) : nullptr;
+        return raw ? &add(path, *raw) : nullptr;
     }
 
     // Preprocesses the main file.
-    std::optional<std::string> run(const std::string& path, std::string text);
+    std::optional<std::string> run(const std::string& path, const std::string& text);
 
     // Writes one token that Wave produced.
     void emit(const Token& token, Writer& out) {
@@ -422,9 +440,12 @@ public:
         std::string error = fmt::format("{}:{}:{}:{}", e.file_name(), e.line_no(), e.column_no(), e.description());
         if (error == last_error_) throw Abort{};
         last_error_ = error;
-        report(e);
+        // After a malformed _Pragma, Wave reads an empty token queue (and
+        // crashes) although it calls the error recoverable.
+        bool fatal = !e.is_recoverable() || std::string_view(e.description()).find("_Pragma") != std::string_view::npos;
+        report(e, fatal);
         // Wave can loop on its own errors where the loop in run() never sees them.
-        if (!e.is_recoverable() || diags_.too_many_errors()) throw Abort{};
+        if (fatal || diags_.too_many_errors()) throw Abort{};
     }
 
     // Wave cannot go on after its lexer failed (it would hand out the last
@@ -444,14 +465,15 @@ public:
             diags_.error(loc(e.file_name(), int(e.line_no()), int(e.column_no())), message(what));
     }
 
-    void report(const wave::preprocess_exception& e) {
+    // One that stops preprocessing (fatal) is an error whatever Wave calls it.
+    void report(const wave::preprocess_exception& e, bool fatal) {
         using E = wave::preprocess_exception;
         SourceLoc at = loc(e.file_name(), int(e.line_no()), int(e.column_no()));
         // Wave calls a few errors of C warnings; they stay errors here.
         auto code = e.get_errorcode();
         bool c_error = code == E::unbalanced_if_endif || code == E::bad_line_statement ||
                        code == E::bad_line_number || code == E::bad_line_filename;
-        bool warning = e.get_severity() <= wave::util::severity_warning && e.is_recoverable() && !c_error;
+        bool warning = !fatal && !c_error && e.get_severity() <= wave::util::severity_warning;
         diags_.report(warning ? Severity::Warning : Severity::Error, at, message(e.description()));
     }
 
@@ -645,9 +667,9 @@ void define_macros(Context& ctx, const PreprocessOptions& options) {
     for (const std::string& name : options.undefines) ctx.remove_macro_definition(name, true);
 }
 
-std::optional<std::string> Session::run(const std::string& path, std::string text) {
+std::optional<std::string> Session::run(const std::string& path, const std::string& text) {
     try {
-        SourceFile& main = add(path, std::move(text));
+        SourceFile& main = add(path, text);
         include_stack_ = {path};
         last_call_ = {main.id, 1, 1};
         Context ctx(main.text.begin(), main.text.end(), path.c_str(), Hooks(*this));
@@ -665,7 +687,7 @@ std::optional<std::string> Session::run(const std::string& path, std::string tex
     } catch (const Abort&) {
         // reported
     } catch (const wave::preprocess_exception& e) {  // thrown without the hook
-        report(e);
+        report(e, true);
     } catch (const wave::cpplexer::cpplexer_exception& e) {  // thrown without the hook
         report(e);
     } catch (const std::exception& e) {
@@ -681,7 +703,7 @@ std::optional<std::string> Session::run(const std::string& path, std::string tex
 std::optional<std::string> preprocess_text(const std::string& name, std::string text, const PreprocessOptions& options,
                                            Diagnostics& diags) {
     Session session(options, diags);
-    return session.run(name, std::move(text));
+    return session.run(name, text);
 }
 
 std::optional<std::string> preprocess_file(const std::string& path, const PreprocessOptions& options,

@@ -428,6 +428,14 @@ TEST(Preprocess, DefinedWithoutANameIsAnErrorNotAHang) {
     EXPECT_EQ(pp.diags.error_count(), 1);
 }
 
+TEST(Preprocess, MalformedPragmaOperatorIsAnErrorNotACrash) {
+    for (const char* text : {"_Pragma\n", "a _Pragma x\n", "_Pragma(x)\n", "_Pragma()\n", "_Pragma(\"x\"\n"}) {
+        Preprocessor pp;
+        pp.text(text);
+        EXPECT_GT(pp.diags.error_count(), 0) << text;
+    }
+}
+
 TEST(Preprocess, CrlfAndNoFinalNewline) {
     Preprocessor pp;
     auto out = pp.text("a\r\n  b\r\n#define M 1\r\nc M");
