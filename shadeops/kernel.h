@@ -110,4 +110,19 @@ struct KernelContext {
 
 using Kernel = void (*)(KernelContext&);
 
+// Calls f(i) for every point a result `r` is written at: once, with i = 0,
+// when r is uniform; otherwise each active point. For kernels whose work per
+// point does not vectorize (matrices, strings, host queries).
+template <class F>
+void for_result_points(const KernelContext& ctx, const Arg& r, F&& f) {
+    if (!r.varying) return f(0);
+    int n = ctx.npoints();
+    if (ctx.mask.all()) {
+        for (int i = 0; i < n; ++i) f(i);
+    } else {
+        for (int i = 0; i < n; ++i)
+            if (ctx.mask.bits[i]) f(i);
+    }
+}
+
 }  // namespace sheen

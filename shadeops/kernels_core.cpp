@@ -111,20 +111,6 @@ void assign(KernelContext& ctx) { componentwise1(ctx, ctx.arg(0), ctx.arg(1), []
 
 // ---- per point, for the operations that mix components -------------------------------
 
-// Calls f(i) for every point the result is written at: once (i = 0) when
-// the result is uniform, else each active point.
-template <class F>
-void for_points(KernelContext& ctx, const Arg& r, F f) {
-    if (!r.varying) return f(0);
-    int n = ctx.npoints();
-    if (ctx.mask.all()) {
-        for (int i = 0; i < n; ++i) f(i);
-    } else {
-        for (int i = 0; i < n; ++i)
-            if (ctx.mask.bits[i]) f(i);
-    }
-}
-
 void load(const Arg& a, int i, float* out, int e = 0) {
     for (int c = 0; c < a.comps; ++c) out[c] = a.at(c, i, e);
 }
@@ -135,12 +121,12 @@ void store(const Arg& a, int i, const float* v, int e = 0) {
 void dot(KernelContext& ctx) {
     const Arg &r = ctx.arg(0), &a = ctx.arg(1), &b = ctx.arg(2);
     float* rp = r.plane(0);
-    for_points(ctx, r, [&](int i) { rp[i] = a.at(0, i) * b.at(0, i) + a.at(1, i) * b.at(1, i) + a.at(2, i) * b.at(2, i); });
+    for_result_points(ctx, r, [&](int i) { rp[i] = a.at(0, i) * b.at(0, i) + a.at(1, i) * b.at(1, i) + a.at(2, i) * b.at(2, i); });
 }
 
 void cross(KernelContext& ctx) {
     const Arg &r = ctx.arg(0), &a = ctx.arg(1), &b = ctx.arg(2);
-    for_points(ctx, r, [&](int i) {
+    for_result_points(ctx, r, [&](int i) {
         float x[3], y[3];
         load(a, i, x);
         load(b, i, y);
@@ -155,7 +141,7 @@ void cross(KernelContext& ctx) {
 template <class F>
 void matrix_binary(KernelContext& ctx, F f) {
     const Arg &r = ctx.arg(0), &a = ctx.arg(1), &b = ctx.arg(2);
-    for_points(ctx, r, [&](int i) {
+    for_result_points(ctx, r, [&](int i) {
         float x[16] = {}, y[16] = {}, out[16];
         load(a, i, x);
         load(b, i, y);
@@ -190,7 +176,7 @@ void matrix_div(KernelContext& ctx) {
 // A float assigned to a matrix is that multiple of the identity.
 void assign_float_to_matrix(KernelContext& ctx) {
     const Arg &r = ctx.arg(0), &a = ctx.arg(1);
-    for_points(ctx, r, [&](int i) {
+    for_result_points(ctx, r, [&](int i) {
         float m[16] = {};
         for (int k = 0; k < 4; ++k) m[k * 5] = a.at(0, i);
         store(r, i, m);
@@ -199,7 +185,7 @@ void assign_float_to_matrix(KernelContext& ctx) {
 
 void assign_string(KernelContext& ctx) {
     const Arg &r = ctx.arg(0), &a = ctx.arg(1);
-    for_points(ctx, r, [&](int i) { r.str(i) = a.str(i); });
+    for_result_points(ctx, r, [&](int i) { r.str(i) = a.str(i); });
 }
 
 // ---- comparison and logic ------------------------------------------------------------
@@ -210,7 +196,7 @@ template <bool Equal>
 void equality(KernelContext& ctx) {
     const Arg &r = ctx.arg(0), &a = ctx.arg(1), &b = ctx.arg(2);
     int comps = std::max(a.comps, b.comps);
-    for_points(ctx, r, [&](int i) {
+    for_result_points(ctx, r, [&](int i) {
         bool same = true;
         for (int c = 0; c < comps; ++c) same = same && a.at(a.comps == 1 ? 0 : c, i) == b.at(b.comps == 1 ? 0 : c, i);
         r.at(0, i) = same == Equal ? 1.f : 0.f;
@@ -220,7 +206,7 @@ void equality(KernelContext& ctx) {
 template <bool Equal>
 void string_equality(KernelContext& ctx) {
     const Arg &r = ctx.arg(0), &a = ctx.arg(1), &b = ctx.arg(2);
-    for_points(ctx, r, [&](int i) { r.at(0, i) = (a.str(i) == b.str(i)) == Equal ? 1.f : 0.f; });
+    for_result_points(ctx, r, [&](int i) { r.at(0, i) = (a.str(i) == b.str(i)) == Equal ? 1.f : 0.f; });
 }
 
 template <class Cmp>
@@ -249,7 +235,7 @@ void construct(KernelContext& ctx) {
         const Arg& src = ctx.arg(1 + c);
         float* rp = r.plane(c);
         const float* sp = src.plane(0);
-        for_points(ctx, r, [&](int i) { rp[i] = sp[src.varying ? i : 0]; });
+        for_result_points(ctx, r, [&](int i) { rp[i] = sp[src.varying ? i : 0]; });
     }
 }
 
@@ -268,7 +254,7 @@ void construct_in_space(KernelContext& ctx) {
     float m[16], inv[16];
     ustring last = nullptr;
     bool known = true;
-    for_points(ctx, r, [&](int i) {
+    for_result_points(ctx, r, [&](int i) {
         float v[16];
         value_at(i, v);
         ustring s = space.str(i);
@@ -319,7 +305,7 @@ int element_index(KernelContext& ctx, const Arg& array, const Arg& index, int i)
 // r = a[i]; an index out of range gives 0 (or "").
 void aref(KernelContext& ctx) {
     const Arg &r = ctx.arg(0), &a = ctx.arg(1), &idx = ctx.arg(2);
-    for_points(ctx, r, [&](int i) {
+    for_result_points(ctx, r, [&](int i) {
         int k = element_index(ctx, a, idx, i);
         if (r.type.base == BaseType::String) r.str(i) = k < 0 ? intern("") : a.str(i, k);
         else
@@ -330,7 +316,7 @@ void aref(KernelContext& ctx) {
 // a[i] = v; an index out of range writes nothing.
 void aassign(KernelContext& ctx) {
     const Arg &a = ctx.arg(0), &idx = ctx.arg(1), &v = ctx.arg(2);
-    for_points(ctx, a, [&](int i) {
+    for_result_points(ctx, a, [&](int i) {
         int k = element_index(ctx, a, idx, i);
         if (k < 0) return;
         if (a.type.base == BaseType::String) a.str(i, k) = v.str(i);

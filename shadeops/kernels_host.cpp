@@ -15,16 +15,8 @@ namespace sheen {
 
 namespace {
 
-// Calls f(i) at each point the result is written at (once when uniform).
-template <class F>
-void for_points(KernelContext& ctx, const Arg& r, F f) {
-    if (!r.varying) return f(0);
-    for (int i = 0; i < ctx.npoints(); ++i)
-        if (ctx.mask.on(i)) f(i);
-}
-
 void fill(KernelContext& ctx, const Arg& r, float value) {
-    for_points(ctx, r, [&](int i) {
+    for_result_points(ctx, r, [&](int i) {
         for (int c = 0; c < r.comps; ++c) r.at(c, i) = value;
     });
 }
@@ -55,7 +47,7 @@ void sum_over_lights(KernelContext& ctx) { fill(ctx, ctx.arg(0), 0.f); }
 // with H = normalize(L + V); roughness 0 gives a mirror: 1 where N.H is 1, else 0.
 void specularbrdf(KernelContext& ctx) {
     const Arg &r = ctx.arg(0), &L = ctx.arg(1), &N = ctx.arg(2), &V = ctx.arg(3), &rough = ctx.arg(4);
-    for_points(ctx, r, [&](int i) {
+    for_result_points(ctx, r, [&](int i) {
         double h[3], hl = 0, ndh = 0;
         for (int c = 0; c < 3; ++c) {
             h[c] = double(L.at(c, i)) + V.at(c, i);
@@ -104,7 +96,7 @@ void host_datum(KernelContext& ctx) {
     bool found = !name.varying && ctx.services->query(Kind, name.str(0), out.type, floats.data(), strings.data());
     fill(ctx, r, found ? 1.f : 0.f);
     if (!found) return;
-    for_points(ctx, out, [&](int i) {
+    for_result_points(ctx, out, [&](int i) {
         for (int e = 0; e < out.elements; ++e) {
             if (out.type.base == BaseType::String) out.str(i, e) = strings[size_t(e)];
             else
@@ -118,7 +110,7 @@ void shadername(KernelContext& ctx) {
     const Arg& r = ctx.arg(0);
     // With an argument it names another shader of the primitive: none is bound.
     ustring name = ctx.nargs == 1 ? ctx.services->shader_name() : intern("");
-    for_points(ctx, r, [&](int i) { r.str(i) = name; });
+    for_result_points(ctx, r, [&](int i) { r.str(i) = name; });
 }
 
 // ---- rays ----------------------------------------------------------------------------
