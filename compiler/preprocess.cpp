@@ -403,7 +403,10 @@ public:
         directive_file_ = token.get_position().get_file().c_str();
         directive_text_ = token.get_value().c_str();
         if (wave::token_id(token) != wave::T_PP_PRAGMA) return false;
-        diags_.warning(directive_at_, "ignoring " + pragma_text(directive_at_));
+        std::string text = pragma_text(directive_at_);
+        // `#pragma once` is honoured (Wave implements it); any other is dropped.
+        if (text == "#pragma once") return false;
+        diags_.warning(directive_at_, "ignoring " + text);
         return true;
     }
 

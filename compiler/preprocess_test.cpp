@@ -391,15 +391,15 @@ TEST(Preprocess, LineDirectiveMovesLaterPositions) {
     EXPECT_EQ(where(*out, "d"), "other.sl:50:1");
 }
 
-TEST(Preprocess, PragmaIsIgnoredWithAWarning) {
+TEST(Preprocess, PragmaIsIgnoredWithAWarningButOnceIsHonoured) {
     Preprocessor pp;
     auto out = pp.text("#pragma once\n  #pragma nolint foo\nx\n");
     ASSERT_TRUE(out);
     EXPECT_EQ(tokens_of(*out), "x");
-    EXPECT_NE(pp.log.str().find("test.sl:1:1: warning: ignoring #pragma once"), std::string::npos) << pp.log.str();
+    EXPECT_EQ(pp.log.str().find("ignoring #pragma once"), std::string::npos) << pp.log.str();
     EXPECT_NE(pp.log.str().find("test.sl:2:3: warning: ignoring #pragma nolint foo"), std::string::npos)
         << pp.log.str();
-    EXPECT_EQ(pp.diags.warning_count(), 2);
+    EXPECT_EQ(pp.diags.warning_count(), 1);
     EXPECT_EQ(pp.diags.error_count(), 0);
 }
 
