@@ -340,20 +340,11 @@ private:
                                     "gt",  "ge",  "eq",  "neq", "and", "or"};
         int a = expr(*e.args[0]);
         int b = expr(*e.args[1]);
-        // Arithmetic on mixed operands promotes the float side first.
-        if (e.binop <= BinOp::Div && !e.type.is_matrix()) {
-            a = convert_operand(a, e.type);
-            b = convert_operand(b, e.type);
-        }
+        // A float operand of triple arithmetic needs no promotion: the kernels
+        // apply a one-component operand to every component.
         int t = temp(e.type);
         emit(ops[int(e.binop)], {t, a, b}, 1u);
         return t;
-    }
-
-    int convert_operand(int sym, TypeDesc want) {
-        TypeDesc t = type_of(sym);
-        if (t.is_float() && !want.is_float()) return convert(sym, want);
-        return sym;
     }
 
     int assignment(const Expr& e) {
@@ -366,7 +357,6 @@ private:
             int cur = expr(lhs);
             int rhs = expr(*e.args[1]);
             TypeDesc lt = type_of(cur);
-            if (!lt.is_matrix()) rhs = convert_operand(rhs, lt);
             value = temp(lt);
             emit(ops.at(e.op), {value, cur, rhs}, 1u);
         }

@@ -328,7 +328,7 @@ void aassign(KernelContext& ctx) {
 }  // namespace
 
 void register_core_kernels(KernelTable& t) {
-    for (const char* code : {"fff", "ttt", "mmm"}) {
+    for (const char* code : {"fff", "ttt", "tft", "ttf", "mmm"}) {
         t.add("add", code, binary_kernel<Add>);
         t.add("sub", code, binary_kernel<Sub>);
     }
