@@ -8,8 +8,9 @@ output: every command's stdout and stderr as they interleave, and after a
 command that exits non-zero a line `[exit N]`. Expected failures (compile
 errors) are ordinary cases whose reference is the diagnostic text.
 
-The commands find slc, sltell, ... on PATH (the build's bin folder first)
-and the shared folder of the project in $SHARED.
+The commands find slc, sltell, ... on PATH (the build's bin folder first),
+the shared folder of the project in $SHARED, and this folder (for its
+helpers, such as compare.py) in $TESTSUITE.
 
     runtest.py CASE_DIR --bin BUILD/bin --shared ../shared [--update]
 """
@@ -28,6 +29,7 @@ def run_case(case, bin_dir, shared, timeout):
     env = dict(os.environ)
     env["PATH"] = os.path.abspath(bin_dir) + os.pathsep + env.get("PATH", "")
     env["SHARED"] = os.path.abspath(shared)
+    env["TESTSUITE"] = os.path.dirname(os.path.abspath(__file__))
     env["LC_ALL"] = "C"
     out = []
     with tempfile.TemporaryDirectory(prefix="sheen-test-") as scratch:
