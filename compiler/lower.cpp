@@ -670,6 +670,9 @@ void Lowering::compute_needs() {
             else categories.insert(c.kind == SymbolKind::Const ? c.value.strings[0] : "*");
         }
         if (ins.op == "gather") obj_.traces_rays = true;
+        // A light's illuminate and solar set L; illuminate measures it from Ps.
+        if (ins.op == "illuminate") read.insert("Ps");
+        if (ins.op == "illuminate" || ins.op == "solar") written.insert("L");
     }
     // Derivatives are taken along the grid: they need u, v or P of neighbours.
     for (const std::string& g : derivs) read.insert(g);
