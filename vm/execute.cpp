@@ -58,6 +58,12 @@ void Execution::allocate() {
     for (size_t i = 0; i < object_.symbols.size(); ++i) {
         const Arg& a = symbols_[i];
         if (a.type.base == BaseType::String || !master_.cleared_each_run(int(i))) continue;
+        // Constants, parameters and bound globals get their whole value in
+        // bind_inputs (an unbound global is zeroed there).
+        const Symbol& sym = object_.symbols[i];
+        if (sym.kind == SymbolKind::Const || sym.kind == SymbolKind::Global ||
+            (sym.kind == SymbolKind::Param && !sym.has_init_code()))
+            continue;
         size_t begin = size_t(a.f - floats_.data());
         size_t end = begin + size_t(a.elements) * size_t(a.npoints) * size_t(a.comps);
         if (begin == end) continue;
@@ -93,7 +99,11 @@ void Execution::bind_inputs() {
         } else if (s.kind == SymbolKind::Global) {
             if (!initialized_.empty()) std::fill(initialized_[i].begin(), initialized_[i].end(), 1);
             const Grid::Binding* b = grid_->find(s.name);
-            if (!b) continue;
+            if (!b) {
+                if (a.type.base != BaseType::String)
+                    std::fill_n(a.f, size_t(a.elements) * size_t(a.npoints) * size_t(a.comps), 0.f);
+                continue;
+            }
             size_t per_point = size_t(a.comps) * size_t(a.elements);
             if (!b->varying) {
                 if (b->values.size() != per_point)
