@@ -148,6 +148,9 @@ void ShaderMaster::find_cleared() {
             if (!read_too) cleared_[size_t(sym)] = 0;
         }
     }
+    // What no instruction touches (temporaries of folded assigns) needs no reset.
+    for (size_t i = 0; i < seen.size(); ++i)
+        if (!seen[i]) cleared_[i] = 0;
 }
 
 std::shared_ptr<const ShaderMaster> ShaderMaster::load(const std::string& path) {
