@@ -29,7 +29,7 @@ constexpr int kMaxIncludeDepth = 64;
 // empty lines rather than as a marker.
 constexpr int kMaxBlankLines = 8;
 // Stands for a backslash inside string literals while Wave reads them: see
-// protect_unknown_escapes. DEL is rejected in the source, so it is free.
+// protect_from_wave. DEL is rejected in the source, so it is free.
 constexpr char kBackslashStandIn = '\x7f';
 // Ends every text that Wave reads: a final newline (Wave warns without one),
 // then two empty lines, as Wave crashes on a directive that the end of the
@@ -78,33 +78,16 @@ bool is_invalid_byte(unsigned char c) {
     return (c < 0x20 && c != '\t' && c != '\n' && c != '\v' && c != '\f' && c != '\r') || c == 0x7f;
 }
 
-bool is_identifier_byte(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-
-// The C99 `_Pragma` operator at raw[i], as a whole word. The language has no
-// use for it, and Boost.Wave 1.74 crashes on some malformed uses of it.
-bool is_pragma_operator(std::string_view raw, size_t i) {
-    static constexpr std::string_view word = "_Pragma";
-    return raw.compare(i, word.size(), word) == 0 && (i == 0 || !is_identifier_byte(raw[i - 1])) &&
-           (i + word.size() >= raw.size() || !is_identifier_byte(raw[i + word.size()]));
-}
-
 // Copies raw with CRLF as LF, and a lone CR, a NUL or another control byte as
-// a space (reporting the first bad byte of each line); `_Pragma` is reported
-// and blanked. No byte moves to another line or column, so positions stay the
-// source's. See kEndPadding for the end.
+// a space (reporting the first bad byte of each line). No byte moves to
+// another line or column, so positions stay the source's. See kEndPadding for
+// the end.
 std::string clean_bytes(std::string_view raw, int file, Diagnostics& diags) {
     std::string text;
     text.reserve(raw.size() + sizeof kEndPadding);
     int line = 1, col = 1;
     bool line_reported = false;
     for (size_t i = 0; i < raw.size(); ++i) {
-        if (is_pragma_operator(raw, i)) {
-            diags.error({file, line, col}, "the _Pragma operator is not supported; use #pragma");
-            text.append(7, ' ');
-            i += 6;
-            col += 7;
-            continue;
-        }
         char c = raw[i];
         if (c == '\r' && i + 1 < raw.size() && raw[i + 1] == '\n') continue;
         if (c == '\r') {
@@ -149,20 +132,38 @@ bool is_c_escape(std::string_view s) {
     }
 }
 
+bool is_identifier_byte(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// The C99 `_Pragma` operator at text[i], as a whole word. The language has no
+// use for it, and Boost.Wave 1.74 crashes on some malformed uses of it.
+bool is_pragma_operator(std::string_view text, size_t i) {
+    static constexpr std::string_view word = "_Pragma";
+    return text.compare(i, word.size(), word) == 0 && (i == 0 || !is_identifier_byte(text[i - 1])) &&
+           (i + word.size() >= text.size() || !is_identifier_byte(text[i + word.size()]));
+}
+
+// Where byte i of a file's text is.
+SourceLoc loc_in_text(std::string_view text, size_t i, int file) {
+    size_t line_start = i == 0 ? 0 : text.rfind('\n', i - 1) + 1;  // npos + 1 is 0
+    return {file, int(std::count(text.begin(), text.begin() + i, '\n')) + 1, int(i - line_start) + 1};
+}
+
 // Whether the text after a '#' names an #include (or #include_next).
 bool is_include_directive(std::string_view after_pound) {
     size_t b = after_pound.find_first_not_of(" \t");
     return b != std::string_view::npos && after_pound.substr(b).starts_with("include");
 }
 
-// Wave's lexer breaks a string literal that holds an escape C does not know
-// ("C:\maps\wood.tx", "\d") into stray tokens, where RSL compilers keep the
-// string as written. So the backslash of each such escape becomes
-// kBackslashStandIn, which Wave takes as a plain character and which every
-// text leaving Wave turns back into a backslash. #include lines are left
-// alone (Wave reads their file names raw), and so are character literals,
-// which RSL does not have.
-void protect_unknown_escapes(std::string& text) {
+// Keeps from Wave, in code (not in comments or strings), what it mishandles:
+// - Wave's lexer breaks a string literal that holds an escape C does not know
+//   ("C:\maps\wood.tx", "\d") into stray tokens, where RSL compilers keep the
+//   string as written. So the backslash of each such escape becomes
+//   kBackslashStandIn, which Wave takes as a plain character and which every
+//   text leaving Wave turns back into a backslash. #include lines are left
+//   alone (Wave reads their file names raw), and so are character literals,
+//   which RSL does not have.
+// - The `_Pragma` operator is reported and blanked.
+void protect_from_wave(std::string& text, int file, Diagnostics& diags) {
     enum class In { Code, LineComment, BlockComment, String } in = In::Code;
     bool line_start = true;  // nothing but blanks and comments yet on this line
     for (size_t i = 0; i < text.size(); ++i) {
@@ -181,6 +182,11 @@ void protect_unknown_escapes(std::string& text) {
                 ++i;
             } else if (c == '#' && line_start && is_include_directive(std::string_view(text).substr(i + 1))) {
                 i = text.find('\n', i) - 1;  // the text ends with a newline: see clean_bytes
+            } else if (c == '_' && is_pragma_operator(text, i)) {
+                diags.error(loc_in_text(text, i, file), "the _Pragma operator is not supported; use #pragma");
+                text.replace(i, 7, 7, ' ');
+                i += 6;
+                line_start = false;
             } else if (c != ' ' && c != '\t') {
                 line_start = false;
                 if (c == '"') in = In::String;
@@ -239,7 +245,7 @@ std::vector<int> continuation_shifts(std::string_view text) {
 // A file as Wave reads it.
 struct SourceFile {
     int id = -1;              // in the SourceManager, which has the text as read from disk
-    std::string text;         // see clean_bytes and protect_unknown_escapes
+    std::string text;         // see clean_bytes and protect_from_wave
     std::vector<int> shifts;  // see continuation_shifts
     int end_line = 1;         // where the text ends, before kEndPadding
 
@@ -335,7 +341,7 @@ public:
         SourceFile& file = files_[path];
         file.id = diags_.sources().add(path, raw);
         file.text = clean_bytes(raw, file.id, diags_);
-        protect_unknown_escapes(file.text);
+        protect_from_wave(file.text, file.id, diags_);
         file.shifts = continuation_shifts(file.text);
         file.end_line = int(std::count(raw.begin(), raw.end(), '\n')) + 1;
         return file;

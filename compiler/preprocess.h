@@ -21,9 +21,9 @@
 //   __STDC_VERSION__...), which has no file: the invocation.
 // So an expansion usually spans several marker-separated lines of output.
 //
-// #pragma is reported as ignored and dropped (#pragma once too: headers use
-// include guards); #error is an error, #warning a warning. Every file read
-// is registered with the SourceManager.
+// #pragma once is honoured; any other #pragma is reported as ignored and
+// dropped, and the _Pragma operator is an error. #error is an error, #warning
+// a warning. Every file read is registered with the SourceManager.
 #pragma once
 
 #include "diagnostics.h"

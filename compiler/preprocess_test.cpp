@@ -436,6 +436,16 @@ TEST(Preprocess, MalformedPragmaOperatorIsAnErrorNotACrash) {
     }
 }
 
+TEST(Preprocess, PragmaOperatorIsRejectedInCodeOnly) {
+    Preprocessor pp;
+    auto out = pp.text("// never _Pragma\ns = \"_Pragma\"; /* _Pragma */\n  _Pragma(\"x\") y\n");
+    ASSERT_TRUE(out);
+    EXPECT_NE(pp.log.str().find("test.sl:3:3: error: the _Pragma operator is not supported"), std::string::npos)
+        << pp.log.str();
+    EXPECT_EQ(pp.diags.error_count(), 1) << pp.log.str();
+    EXPECT_EQ(tokens_of(*out), "s = \"_Pragma\" ; ( \"x\" ) y");
+}
+
 TEST(Preprocess, CrlfAndNoFinalNewline) {
     Preprocessor pp;
     auto out = pp.text("a\r\n  b\r\n#define M 1\r\nc M");

@@ -6,7 +6,7 @@ set -euo pipefail
 
 debian_packages=(
   build-essential cmake ninja-build pkg-config
-  libboost-wave-dev libboost-filesystem-dev   # the C preprocessor (Boost.Wave)
+  libboost-wave-dev libboost-filesystem-dev libboost-thread-dev  # the C preprocessor (Boost.Wave; its CMake config needs thread)
   libcli11-dev libfmt-dev nlohmann-json3-dev  # command lines, formatting, JSON
   libgtest-dev libbenchmark-dev               # unit tests, benchmarks
   libhwy-dev libimath-dev                     # SIMD and vectorized math, vector types
@@ -24,7 +24,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   echo "install-deps: installing ${missing[*]}"
   SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
   $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
 fi
 
 py=${PYTHON:-python3}
