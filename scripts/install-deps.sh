@@ -27,7 +27,13 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
 fi
 
+# With pip (pyenv's Python on these machines); a system Python that refuses
+# pip installs (PEP 668) gets Debian's package of the module instead.
 py=${PYTHON:-python3}
 for p in "${python_packages[@]}"; do
-  "$py" -c "import $p" 2>/dev/null || "$py" -m pip install -q "$p"
+  "$py" -c "import $p" 2>/dev/null && continue
+  "$py" -m pip install -q "$p" 2>/dev/null || {
+    SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "python3-$p"
+  }
 done
