@@ -43,7 +43,6 @@ private:
     // Variables of the shader body and of each inlined call, innermost last.
     struct Frame {
         std::unordered_map<const VarDecl*, int> vars;
-        const FunctionDecl* function = nullptr;
         int result = kNone;
     };
     std::vector<Frame> frames_;
@@ -469,7 +468,6 @@ private:
         std::vector<int> actuals;
         for (auto& a : e.args) actuals.push_back(expr(*a));
         Frame frame;
-        frame.function = &f;
         for (size_t i = 0; i < f.formals.size(); ++i) {
             const VarDecl& formal = *f.formals[i];
             int a = actuals[i];
@@ -592,8 +590,8 @@ void Lowering::infer_storage() {
     }
 }
 
-// Builtins that read globals without naming them, and which of their
-// arguments (or implicit globals) need derivatives.
+// Builtins that read globals without naming them: the lighting calls
+// integrate at P, and faceforward's reference normal defaults to Ng.
 struct ImplicitUse {
     const char* builtin;
     std::vector<const char*> reads;
@@ -601,8 +599,7 @@ struct ImplicitUse {
 
 const std::vector<ImplicitUse>& implicit_uses() {
     static const std::vector<ImplicitUse> table = {
-        {"diffuse", {"P"}},  {"specular", {"P"}}, {"phong", {"P"}}, {"ambient", {}},
-        {"specularbrdf", {}}, {"faceforward", {"Ng"}},
+        {"diffuse", {"P"}}, {"specular", {"P"}}, {"phong", {"P"}}, {"faceforward", {"Ng"}},
     };
     return table;
 }
