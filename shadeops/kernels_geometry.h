@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <initializer_list>
 #include <memory>
@@ -69,10 +70,17 @@ inline Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a
 // The length without overflow or underflow in the squares (1e30, 1e-30 components).
 inline float length(Vec3 v) { return float(std::sqrt(double(v.x) * v.x + double(v.y) * v.y + double(v.z) * v.z)); }
 // v / length(v); (0, 0, 0) for a zero vector, which has no direction.
+// In float, scaled by the largest component so that neither 1e30 nor 1e-30
+// (nor a denormal) overflows or underflows, and branch-free so that the
+// lane loop vectorizes: the hottest geometry kernel of typical shaders.
 inline Vec3 normalize(Vec3 v) {
-    double len = std::sqrt(double(v.x) * v.x + double(v.y) * v.y + double(v.z) * v.z);
-    if (len == 0) return {};
-    return {float(v.x / len), float(v.y / len), float(v.z / len)};
+    float m = std::max(std::fabs(v.x), std::max(std::fabs(v.y), std::fabs(v.z)));
+    bool scalable = m > 0.f && m <= std::numeric_limits<float>::max();
+    float d = scalable ? m : 1.f;
+    float x = v.x / d, y = v.y / d, z = v.z / d;
+    float len = std::sqrt(x * x + y * y + z * z);
+    float inv = scalable ? 1.f / len : 0.f;
+    return {x * inv, y * inv, z * inv};
 }
 
 // A triple operand's three planes, read or written one lane at a time.
