@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace sheen {
@@ -494,3 +495,44 @@ TEST(GeometryMatrixKernels, VaryingMatrixWithUniformVector) {
 
 }  // namespace
 }  // namespace sheen
+
+namespace sheen::testing {
+namespace {
+
+// normalize works in float (docs/numerics/geometry.md): within 3 ULP of the
+// unit vector computed in double, over components from 1e-30 to 1e30.
+TEST(GeometryNormalize, WithinThreeUlpOfDoubleAcrossMagnitudes) {
+    auto ordered = [](float f) {
+        int32_t i;
+        std::memcpy(&i, &f, sizeof i);
+        return i < 0 ? -int64_t(i & 0x7fffffff) : int64_t(i);
+    };
+    uint32_t state = 12345;
+    auto next = [&] {
+        state = state * 1664525u + 1013904223u;
+        return float(state >> 8) / 16777216.f;
+    };
+    const int n = 1 << 14;
+    std::vector<std::vector<float>> points(n);
+    for (auto& p : points) {
+        float scale = std::pow(10.f, 60.f * next() - 30.f);
+        p = {(2 * next() - 1) * scale, (2 * next() - 1) * scale, (2 * next() - 1) * scale};
+    }
+    TestArg a = TestArg::varying_points(TypeDesc(BaseType::Vector), points);
+    TestArg r = TestArg::result(TypeDesc(BaseType::Vector), true, n);
+    TestServices sv;
+    run_kernel("normalize", {&r, &a}, sv, n);
+    int64_t worst = 0;
+    for (int i = 0; i < n; ++i) {
+        double x = points[size_t(i)][0], y = points[size_t(i)][1], z = points[size_t(i)][2];
+        double len = std::sqrt(x * x + y * y + z * z);
+        for (int c = 0; c < 3; ++c) {
+            float want = float(points[size_t(i)][size_t(c)] / len);
+            worst = std::max<int64_t>(worst, std::llabs(ordered(r.get(c, i)) - ordered(want)));
+        }
+    }
+    EXPECT_LE(worst, 3);
+}
+
+}  // namespace
+}  // namespace sheen::testing
