@@ -1,45 +1,7 @@
-# The reference implementation is copied from docs/numerics/noise.md
-# (an independent double-precision transcription of the algorithm it documents).
-import math
-M = 0xffffffff
-AXIS = [0x9e3779b1, 0x85ebca77, 0xc2b2ae3d, 0x27d4eb2f]
-SHIFT = [[0,0,0,0],[7919,-4057,2203,-9323],[-6173,3581,-8429,5167]]
-BOUND = {1:0.5, 2:0.70710678, 3:1.0363538, 4:1.5365823}
-def mix(h):
-    h ^= h >> 16; h = (h * 0x21f0aaad) & M
-    h ^= h >> 15; h = (h * 0x735a2d97) & M
-    h ^= h >> 15; return h
-def key(i, comp, a): return ((i + SHIFT[comp][a]) * AXIS[a]) & M
-def s32(h): return h - (1 << 32) if h & 0x80000000 else h
-def sgn(h, bit): return -1.0 if (h >> bit) & 1 else 1.0
-def grad(h, d):
-    D = len(d)
-    if D == 1: return s32(h) * 2.0**-31 * d[0]
-    if D == 2:
-        if h >> 31: w = (math.sqrt(0.5), math.sqrt(0.5))
-        else: w = (0.0, 1.0) if (h >> 2) & 1 else (1.0, 0.0)
-        return sgn(h,0)*w[0]*d[0] + sgn(h,1)*w[1]*d[1]
-    if D == 3:
-        z = ((h >> 16) * 3) >> 16
-        rest = [d[a] for a in range(3) if a != z]
-        return sgn(h,0)*rest[0] + sgn(h,1)*rest[1]
-    z = h >> 30
-    rest = [d[a] for a in range(4) if a != z]
-    return sgn(h,0)*rest[0] + sgn(h,1)*rest[1] + sgn(h,2)*rest[2]
-def fade(t): return t*t*t*(t*(t*6-15)+10)
-def noise(x, comp=0):
-    D = len(x)
-    i0 = [math.floor(v) for v in x]; f = [v - i for v, i in zip(x, i0)]
-    tot = 0.0
-    for c in range(1 << D):
-        k = 0x68e31da4; d = []; w = 1.0
-        for a in range(D):
-            up = (c >> a) & 1
-            k ^= key(i0[a] + up, comp, a)
-            d.append(f[a] - up)
-            w *= fade(f[a]) if up else 1 - fade(f[a])
-        tot += w * grad(mix(k), d)
-    return 0.5 + 0.5 / BOUND[D] * tot
+# Noise at and off the lattice, from the reference in noise_reference.py.
+import os, sys
+sys.path.insert(0, os.environ["TESTSUITE"])
+from noise_reference import noise
 
 nu, nv = 9, 3
 P = [(iu * 1.0 - 4, iv * 1.0 - 1) for iv in range(nv) for iu in range(nu)]
