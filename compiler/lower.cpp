@@ -3,7 +3,9 @@
 #include "bind_args.h"
 #include "const_eval.h"
 #include "globals.h"
+#include "needs.h"
 #include "registry.h"
+#include "storage.h"
 
 #include <fmt/format.h>
 
@@ -30,7 +32,7 @@ public:
         obj_.main_begin = int(obj_.code.size());
         block(*shader_.body);
         infer_storage();
-        compute_needs();
+        compute_needs(obj_);
         return std::move(obj_);
     }
 
@@ -499,71 +501,10 @@ private:
     // ---- storage ------------------------------------------------------------------
 
     void infer_storage();
-    bool mark_written(size_t begin, size_t end, bool varying_control);
-    bool block_exits_early(size_t begin, size_t end, const char* op) const;
-
-    // ---- what the shader needs ------------------------------------------------------
-
-    void compute_needs();
 };
 
-bool Lowering::block_exits_early(size_t begin, size_t end, const char* op) const {
-    // An exit under a varying condition leaves the rest of the block to fewer points.
-    for (size_t i = begin; i < end; ++i) {
-        const Instruction& ins = obj_.code[i];
-        if (ins.op != "if" || !is_varying(ins.args[0])) continue;
-        for (size_t k = i + 1; k < size_t(ins.jump[1]); ++k)
-            if (obj_.code[k].op == op || (std::string_view(op) == "break" && obj_.code[k].op == "continue"))
-                return true;
-    }
-    return false;
-}
-
-// One pass over [begin, end): marks varying each temporary written with a
-// varying operand or under varying control. Returns whether anything changed.
-bool Lowering::mark_written(size_t begin, size_t end, bool varying_control) {
-    bool changed = false;
-    for (size_t pc = begin; pc < end;) {
-        const Instruction& ins = obj_.code[pc];
-        auto sub = [&](size_t b, size_t e, bool v) { changed |= mark_written(b, e, v); };
-        if (ins.op == "if") {
-            bool v = varying_control || is_varying(ins.args[0]);
-            sub(pc + 1, size_t(ins.jump[0]), v);
-            sub(size_t(ins.jump[0]), size_t(ins.jump[1]), v);
-            pc = size_t(ins.jump[1]);
-        } else if (ins.op == "loop") {
-            bool v = varying_control || is_varying(ins.args[0]) || block_exits_early(pc + 1, size_t(ins.jump[3]), "break");
-            sub(pc + 1, size_t(ins.jump[3]), v);
-            pc = size_t(ins.jump[3]);
-        } else if (ins.op == "functioncall") {
-            bool v = varying_control || block_exits_early(pc + 1, size_t(ins.jump[0]), "return");
-            sub(pc + 1, size_t(ins.jump[0]), v);
-            pc = size_t(ins.jump[0]);
-        } else if (ins.op == "illuminance" || ins.op == "illuminate" || ins.op == "solar" || ins.op == "gather") {
-            // The body runs for the points each light (or ray) reaches.
-            size_t stop = size_t(ins.op == "gather" ? ins.jump[1] : ins.jump[0]);
-            sub(pc + 1, stop, true);
-            pc = stop;
-        } else {
-            bool v = varying_control;
-            for (size_t i = 0; i < ins.args.size() && !v; ++i)
-                if (!ins.writes(i) && is_varying(ins.args[i])) v = true;
-            for (size_t i = 0; i < ins.args.size() && v; ++i) {
-                Symbol& sym = obj_.symbols[ins.args[i]];
-                if (ins.writes(i) && sym.kind == SymbolKind::Temp && sym.storage == Storage::Uniform) {
-                    sym.storage = Storage::Varying;
-                    changed = true;
-                }
-            }
-            ++pc;
-        }
-    }
-    return changed;
-}
-
 void Lowering::infer_storage() {
-    while (mark_written(0, obj_.code.size(), false)) {
-    }
+    propagate_varying(obj_, temporaries(obj_));
     // The checker rejects varying values stored into uniform variables in the
     // source; an inlined function can still do it with the arguments of one
     // call (an unqualified formal given a varying value).
@@ -588,96 +529,6 @@ void Lowering::infer_storage() {
             }
         }
     }
-}
-
-// Builtins that read globals without naming them: the lighting calls
-// integrate at P, and faceforward's reference normal defaults to Ng.
-struct ImplicitUse {
-    const char* builtin;
-    std::vector<const char*> reads;
-};
-
-const std::vector<ImplicitUse>& implicit_uses() {
-    static const std::vector<ImplicitUse> table = {
-        {"diffuse", {"P"}}, {"specular", {"P"}}, {"phong", {"P"}}, {"faceforward", {"Ng"}},
-    };
-    return table;
-}
-
-bool takes_derivatives(const std::string& op) {
-    return op == "Du" || op == "Dv" || op == "Deriv" || op == "area" || op == "calculatenormal" ||
-           op == "filterstep" || op == "filterwidth" || op == "texture" || op == "environment" || op == "shadow";
-}
-
-void Lowering::compute_needs() {
-    const auto& reg = BuiltinRegistry::standard();
-    std::set<std::string> read, written, derivs, categories, textures;
-    // Which globals flow into each symbol, iterated to a fixed point (loops).
-    std::vector<std::set<int>> deps(obj_.symbols.size());
-    for (size_t i = 0; i < obj_.symbols.size(); ++i)
-        if (obj_.symbols[i].kind == SymbolKind::Global) deps[i].insert(int(i));
-    for (bool changed = true; changed;) {
-        changed = false;
-        for (const Instruction& ins : obj_.code)
-            for (size_t w = 0; w < ins.args.size(); ++w) {
-                if (!ins.writes(w)) continue;
-                for (size_t r = 0; r < ins.args.size(); ++r) {
-                    if (ins.writes(r) && r != w) continue;
-                    for (int g : deps[ins.args[r]]) changed |= deps[ins.args[w]].insert(g).second;
-                }
-            }
-    }
-    auto global_name = [&](int sym) { return obj_.symbols[sym].name; };
-    for (const Instruction& ins : obj_.code) {
-        for (size_t i = 0; i < ins.args.size(); ++i) {
-            const Symbol& s = obj_.symbols[ins.args[i]];
-            if (s.kind != SymbolKind::Global) continue;
-            (ins.writes(i) ? written : read).insert(s.name);
-            if (ins.writes(i) && ins.op != "assign") read.insert(s.name);  // may be read-modify-write
-        }
-        const Builtin* b = reg.find(ins.op);
-        if (b) {
-            for (const ImplicitUse& u : implicit_uses())
-                if (ins.op == u.builtin)
-                    for (const char* g : u.reads) read.insert(g);
-            if (b->any_has(kCallsLights)) obj_.calls_lights = true;
-            if (b->any_has(kTracesRays)) obj_.traces_rays = true;
-            if (b->any_has(kUsesTextures) && ins.op != "bake") {
-                size_t name_arg = b->signatures[0].result.is_void() ? 0 : 1;
-                if (name_arg < ins.args.size()) {
-                    const Symbol& n = obj_.symbols[ins.args[name_arg]];
-                    textures.insert(n.kind == SymbolKind::Const && !n.value.strings.empty() ? n.value.strings[0] : "*");
-                }
-            }
-        }
-        if (ins.op == "texture" && ins.args.size() >= 2) {
-            // texture(name) with no coordinates reads s and t.
-            bool coords = ins.args.size() > 2 && type_of(ins.args[2]).is_float();
-            if (!coords) read.insert({"s", "t"}), derivs.insert({"s", "t"});
-        }
-        if (takes_derivatives(ins.op)) {
-            for (size_t i = 0; i < ins.args.size(); ++i)
-                if (!ins.writes(i) && !type_of(ins.args[i]).is_string())
-                    for (int g : deps[ins.args[i]]) derivs.insert(global_name(g));
-        }
-        if (ins.op == "illuminance") {
-            obj_.calls_lights = true;
-            const Symbol& c = obj_.symbols[ins.args[0]];
-            if (!c.type.is_string()) categories.insert("");
-            else categories.insert(c.kind == SymbolKind::Const ? c.value.strings[0] : "*");
-        }
-        if (ins.op == "gather") obj_.traces_rays = true;
-        // A light's illuminate and solar set L; illuminate measures it from Ps.
-        if (ins.op == "illuminate") read.insert("Ps");
-        if (ins.op == "illuminate" || ins.op == "solar") written.insert("L");
-    }
-    // Derivatives are taken along the grid: they need u, v or P of neighbours.
-    for (const std::string& g : derivs) read.insert(g);
-    obj_.globals_read.assign(read.begin(), read.end());
-    obj_.globals_written.assign(written.begin(), written.end());
-    obj_.globals_needing_derivatives.assign(derivs.begin(), derivs.end());
-    obj_.light_categories.assign(categories.begin(), categories.end());
-    obj_.textures.assign(textures.begin(), textures.end());
 }
 
 }  // namespace

@@ -1,0 +1,109 @@
+#include "needs.h"
+
+#include "code_edit.h"
+#include "registry.h"
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace sheen {
+
+namespace {
+
+// Builtins that read globals without naming them: the lighting calls
+// integrate at P, and faceforward's reference normal defaults to Ng.
+struct ImplicitUse {
+    const char* builtin;
+    std::vector<const char*> reads;
+};
+
+const std::vector<ImplicitUse>& implicit_uses() {
+    static const std::vector<ImplicitUse> table = {
+        {"diffuse", {"P"}}, {"specular", {"P"}}, {"phong", {"P"}}, {"faceforward", {"Ng"}},
+    };
+    return table;
+}
+
+bool takes_derivatives(const std::string& op) {
+    return op == "Du" || op == "Dv" || op == "Deriv" || op == "area" || op == "calculatenormal" ||
+           op == "filterstep" || op == "filterwidth" || op == "texture" || op == "environment" || op == "shadow";
+}
+
+}  // namespace
+
+void compute_needs(ShaderObject& obj) {
+    obj.calls_lights = obj.traces_rays = false;
+    const auto& reg = BuiltinRegistry::standard();
+    std::set<std::string> read, written, derivs, categories, textures;
+    // Which globals flow into each symbol, iterated to a fixed point (loops).
+    std::vector<std::set<int>> deps(obj.symbols.size());
+    for (size_t i = 0; i < obj.symbols.size(); ++i)
+        if (obj.symbols[i].kind == SymbolKind::Global) deps[i].insert(int(i));
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (const Instruction& ins : obj.code)
+            for (size_t w = 0; w < ins.args.size(); ++w) {
+                if (!ins.writes(w)) continue;
+                for (size_t r = 0; r < ins.args.size(); ++r) {
+                    if (ins.writes(r) && r != w) continue;
+                    for (int g : deps[ins.args[r]]) changed |= deps[ins.args[w]].insert(g).second;
+                }
+            }
+    }
+    auto global_name = [&](int sym) { return obj.symbols[sym].name; };
+    for (const Instruction& ins : obj.code) {
+        bool whole = op_traits(obj, ins).whole_write;
+        for (size_t i = 0; i < ins.args.size(); ++i) {
+            const Symbol& s = obj.symbols[ins.args[i]];
+            if (s.kind != SymbolKind::Global) continue;
+            (ins.writes(i) ? written : read).insert(s.name);
+            // An op that may keep part of what it writes reads it too.
+            if (ins.writes(i) && !(i == 0 && whole)) read.insert(s.name);
+        }
+        const Builtin* b = reg.find(ins.op);
+        if (b) {
+            for (const ImplicitUse& u : implicit_uses())
+                if (ins.op == u.builtin)
+                    for (const char* g : u.reads) read.insert(g);
+            if (b->any_has(kCallsLights)) obj.calls_lights = true;
+            if (b->any_has(kTracesRays)) obj.traces_rays = true;
+            if (b->any_has(kUsesTextures) && ins.op != "bake") {
+                size_t name_arg = b->signatures[0].result.is_void() ? 0 : 1;
+                if (name_arg < ins.args.size()) {
+                    const Symbol& n = obj.symbols[ins.args[name_arg]];
+                    textures.insert(n.kind == SymbolKind::Const && !n.value.strings.empty() ? n.value.strings[0] : "*");
+                }
+            }
+        }
+        if (ins.op == "texture" && ins.args.size() >= 2) {
+            // texture(name) with no coordinates reads s and t.
+            bool coords = ins.args.size() > 2 && obj.symbols[ins.args[2]].type.is_float();
+            if (!coords) read.insert({"s", "t"}), derivs.insert({"s", "t"});
+        }
+        if (takes_derivatives(ins.op)) {
+            for (size_t i = 0; i < ins.args.size(); ++i)
+                if (!ins.writes(i) && !obj.symbols[ins.args[i]].type.is_string())
+                    for (int g : deps[ins.args[i]]) derivs.insert(global_name(g));
+        }
+        if (ins.op == "illuminance") {
+            obj.calls_lights = true;
+            const Symbol& c = obj.symbols[ins.args[0]];
+            if (!c.type.is_string()) categories.insert("");
+            else categories.insert(c.kind == SymbolKind::Const ? c.value.strings[0] : "*");
+        }
+        if (ins.op == "gather") obj.traces_rays = true;
+        // A light's illuminate and solar set L; illuminate measures it from Ps.
+        if (ins.op == "illuminate") read.insert("Ps");
+        if (ins.op == "illuminate" || ins.op == "solar") written.insert("L");
+    }
+    // Derivatives are taken along the grid: they need u, v or P of neighbours.
+    for (const std::string& g : derivs) read.insert(g);
+    obj.globals_read.assign(read.begin(), read.end());
+    obj.globals_written.assign(written.begin(), written.end());
+    obj.globals_needing_derivatives.assign(derivs.begin(), derivs.end());
+    obj.light_categories.assign(categories.begin(), categories.end());
+    obj.textures.assign(textures.begin(), textures.end());
+}
+
+}  // namespace sheen

@@ -1,0 +1,89 @@
+#include "storage.h"
+
+#include <string_view>
+
+namespace sheen {
+
+namespace {
+
+class VaryingPropagation {
+public:
+    VaryingPropagation(ShaderObject& obj, const std::vector<uint8_t>& inferred) : obj_(obj), inferred_(inferred) {}
+
+    void run() {
+        while (mark(0, obj_.code.size(), false)) {
+        }
+    }
+
+private:
+    ShaderObject& obj_;
+    const std::vector<uint8_t>& inferred_;
+
+    bool is_varying(int sym) const { return obj_.symbols[size_t(sym)].storage == Storage::Varying; }
+
+    // An exit under a varying condition leaves the rest of the block to fewer points.
+    bool exits_early(size_t begin, size_t end, std::string_view op) const {
+        for (size_t i = begin; i < end; ++i) {
+            const Instruction& ins = obj_.code[i];
+            if (ins.op != "if" || !is_varying(ins.args[0])) continue;
+            for (size_t k = i + 1; k < size_t(ins.jump[1]); ++k)
+                if (obj_.code[k].op == op || (op == "break" && obj_.code[k].op == "continue")) return true;
+        }
+        return false;
+    }
+
+    // One pass over [begin, end); returns whether anything changed.
+    bool mark(size_t begin, size_t end, bool varying_control) {
+        bool changed = false;
+        for (size_t pc = begin; pc < end;) {
+            const Instruction& ins = obj_.code[pc];
+            auto sub = [&](size_t b, size_t e, bool v) { changed |= mark(b, e, v); };
+            if (ins.op == "if") {
+                bool v = varying_control || is_varying(ins.args[0]);
+                sub(pc + 1, size_t(ins.jump[0]), v);
+                sub(size_t(ins.jump[0]), size_t(ins.jump[1]), v);
+                pc = size_t(ins.jump[1]);
+            } else if (ins.op == "loop") {
+                bool v = varying_control || is_varying(ins.args[0]) || exits_early(pc + 1, size_t(ins.jump[3]), "break");
+                sub(pc + 1, size_t(ins.jump[3]), v);
+                pc = size_t(ins.jump[3]);
+            } else if (ins.op == "functioncall") {
+                bool v = varying_control || exits_early(pc + 1, size_t(ins.jump[0]), "return");
+                sub(pc + 1, size_t(ins.jump[0]), v);
+                pc = size_t(ins.jump[0]);
+            } else if (ins.op == "illuminance" || ins.op == "illuminate" || ins.op == "solar" || ins.op == "gather") {
+                // The body runs for the points each light (or ray) reaches.
+                size_t stop = size_t(ins.op == "gather" ? ins.jump[1] : ins.jump[0]);
+                sub(pc + 1, stop, true);
+                pc = stop;
+            } else {
+                bool v = varying_control;
+                for (size_t i = 0; i < ins.args.size() && !v; ++i)
+                    if (!ins.writes(i) && is_varying(ins.args[i])) v = true;
+                for (size_t i = 0; i < ins.args.size() && v; ++i) {
+                    Symbol& sym = obj_.symbols[size_t(ins.args[i])];
+                    if (ins.writes(i) && inferred_[size_t(ins.args[i])] && sym.storage == Storage::Uniform) {
+                        sym.storage = Storage::Varying;
+                        changed = true;
+                    }
+                }
+                ++pc;
+            }
+        }
+        return changed;
+    }
+};
+
+}  // namespace
+
+void propagate_varying(ShaderObject& obj, const std::vector<uint8_t>& inferred) {
+    VaryingPropagation(obj, inferred).run();
+}
+
+std::vector<uint8_t> temporaries(const ShaderObject& obj) {
+    std::vector<uint8_t> t(obj.symbols.size(), 0);
+    for (size_t i = 0; i < t.size(); ++i) t[i] = obj.symbols[i].kind == SymbolKind::Temp;
+    return t;
+}
+
+}  // namespace sheen

@@ -1,0 +1,21 @@
+// Which symbols must be varying: the compiler infers its temporaries'
+// storage with this, and the optimizer's uniform demotion re-infers locals'
+// too, after the passes have removed what made them varying.
+#pragma once
+
+#include "object.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace sheen {
+
+// Marks varying, to a fixed point, every symbol with inferred[symbol] set
+// that receives a varying value or is written under varying control: a
+// varying condition, a loop or function that some points leave early, or a
+// lighting or gather body. Never makes anything uniform.
+void propagate_varying(ShaderObject&, const std::vector<uint8_t>& inferred);
+// inferred[] for the compiler: its temporaries.
+std::vector<uint8_t> temporaries(const ShaderObject&);
+
+}  // namespace sheen
