@@ -1,6 +1,7 @@
 #include "compile.h"
 
 #include "lexer.h"
+#include "code_edit.h"
 #include "lower.h"
 #include "parser.h"
 #include "preprocess.h"
@@ -23,7 +24,8 @@ PreprocessOptions preprocess_options(const CompileOptions& o) {
     return p;
 }
 
-std::optional<ShaderObject> compile_preprocessed(const std::string& name, const std::string& text, Diagnostics& diags) {
+std::optional<ShaderObject> compile_preprocessed(const std::string& name, const std::string& text,
+                                                 const OptimizeOptions& optimization, Diagnostics& diags) {
     int file = diags.sources().find_or_load(name);
     std::vector<Token> tokens = lex(text, file, diags);
     TranslationUnit unit = parse(tokens, diags);
@@ -34,6 +36,10 @@ std::optional<ShaderObject> compile_preprocessed(const std::string& name, const 
     if (!ok || unit.shaders.empty()) return std::nullopt;
     ShaderObject obj = lower(*unit.shaders[0], diags);
     if (diags.error_count() > 0) return std::nullopt;
+    if (optimization.any()) {
+        optimize(obj, optimization);
+        drop_unused_symbols(obj);
+    }
     return obj;
 }
 
@@ -58,14 +64,14 @@ std::optional<std::string> preprocess_only(const std::string& path, const Compil
 std::optional<ShaderObject> compile_file(const std::string& path, const CompileOptions& o, Diagnostics& diags) {
     std::optional<std::string> text = preprocess_file(path, preprocess_options(o), diags);
     if (!text || diags.error_count() > 0) return std::nullopt;
-    return compile_preprocessed(path, *text, diags);
+    return compile_preprocessed(path, *text, o.optimize, diags);
 }
 
 std::optional<ShaderObject> compile_text(const std::string& name, const std::string& source, const CompileOptions& o,
                                          Diagnostics& diags) {
     std::optional<std::string> text = preprocess_text(name, source, preprocess_options(o), diags);
     if (!text || diags.error_count() > 0) return std::nullopt;
-    return compile_preprocessed(name, *text, diags);
+    return compile_preprocessed(name, *text, o.optimize, diags);
 }
 
 }  // namespace sheen

@@ -1,8 +1,9 @@
-// The compiler as one call: preprocess, lex, parse, check, lower.
+// The compiler as one call: preprocess, lex, parse, check, lower, optimize.
 #pragma once
 
 #include "diagnostics.h"
 #include "object.h"
+#include "optimize.h"
 
 #include <optional>
 #include <string>
@@ -14,7 +15,7 @@ struct CompileOptions {
     std::vector<std::string> include_dirs;  // -I
     std::vector<std::string> defines;       // -D NAME[=VALUE]
     std::vector<std::string> undefines;     // -U NAME
-    int optimize = 1;                       // -O0, -O1, -O2 (no passes yet: see docs/architecture.md)
+    OptimizeOptions optimize = OptimizeOptions::level(2);  // -O0, -O1, -O2 and -fno-PASS
 };
 
 // Sheen's own shader include directory: next to the installed tools, or the

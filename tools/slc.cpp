@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cerrno>
 #include <cstring>
@@ -29,7 +30,8 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs;
     std::string output;
     sheen::CompileOptions options;
-    int opt_level = 1;
+    int opt_level = 2;
+    std::vector<std::string> pass_switches;
     bool preprocess_only = false, no_warnings = false;
     std::string warning_option;
     app.add_option("files", inputs, "shader source files (.sl)")->required();
@@ -37,7 +39,13 @@ int main(int argc, char** argv) {
     app.add_option("-I", options.include_dirs, "add a directory to the #include search path");
     app.add_option("-D", options.defines, "define a macro: NAME or NAME=VALUE");
     app.add_option("-U", options.undefines, "undefine a macro");
-    app.add_option("-O", opt_level, "optimization level: 0, 1 or 2")->check(CLI::Range(0, 2));
+    app.add_option("-O", opt_level, "optimization level: 0 (none), 1 (local passes) or 2 (all; the default)")
+        ->check(CLI::Range(0, 2));
+    std::vector<std::string> no_pass;
+    for (const std::string& name : sheen::OptimizeOptions::pass_names()) no_pass.push_back("no-" + name);
+    app.add_option("-f", pass_switches, fmt::format("-fno-PASS turns one optimizer pass off: {}",
+                                                    fmt::join(sheen::OptimizeOptions::pass_names(), ", ")))
+        ->check(CLI::IsMember(no_pass));
     app.add_flag("-E", preprocess_only, "print the preprocessed source and stop");
     app.add_option("-W", warning_option, "-Werror: treat warnings as errors")->check(CLI::IsMember({"error"}));
     app.add_flag("-w", no_warnings, "suppress warnings");
@@ -56,7 +64,8 @@ int main(int argc, char** argv) {
         std::cerr << "slc: error: -o needs exactly one input file\n";
         return kExitUsage;
     }
-    options.optimize = opt_level;
+    options.optimize = sheen::OptimizeOptions::level(opt_level);
+    for (const std::string& s : pass_switches) options.optimize.disable(s.substr(3));
 
     int status = 0;
     for (const std::string& input : inputs) {

@@ -1,0 +1,178 @@
+#include "code_edit.h"
+
+#include "registry.h"
+
+#include <algorithm>
+#include <bit>
+#include <unordered_set>
+
+namespace sheen {
+
+bool is_control(const std::string& op) {
+    static const std::unordered_set<std::string> ops = {"if",          "loop",       "break", "continue",
+                                                        "functioncall", "return",    "illuminance",
+                                                        "illuminate",  "solar",      "gather"};
+    return ops.count(op) != 0;
+}
+
+int construct_end(const Instruction& ins) {
+    if (ins.op == "if" || ins.op == "gather") return ins.jump[1];
+    if (ins.op == "loop") return ins.jump[3];
+    if (ins.op == "functioncall" || ins.op == "illuminance" || ins.op == "illuminate" || ins.op == "solar")
+        return ins.jump[0];
+    return -1;
+}
+
+std::vector<uint8_t> region_starts(const ShaderObject& obj) {
+    size_t n = obj.code.size();
+    std::vector<uint8_t> start(n + 1, 0);
+    auto mark = [&](int pc) {
+        if (pc >= 0 && size_t(pc) <= n) start[size_t(pc)] = 1;
+    };
+    mark(0);
+    mark(obj.main_begin);
+    for (const Symbol& s : obj.symbols)
+        if (s.has_init_code()) mark(s.init_begin), mark(s.init_end);
+    for (size_t pc = 0; pc < n; ++pc) {
+        const Instruction& ins = obj.code[pc];
+        if (!is_control(ins.op)) continue;
+        mark(int(pc));
+        mark(int(pc) + 1);
+        for (int j : ins.jump) mark(j);
+    }
+    return start;
+}
+
+bool partial_write(const std::string& op) {
+    return op == "aassign" || op == "setcomp" || op == "setxcomp" || op == "setycomp" || op == "setzcomp";
+}
+
+bool observable(const Symbol& s) { return s.kind == SymbolKind::Global || s.kind == SymbolKind::Param; }
+
+namespace {
+
+// The operators that are not builtins: all pure, none can fail but aref.
+bool core_operator(const std::string& op) {
+    static const std::unordered_set<std::string> ops = {"assign", "add", "sub", "mul", "div", "neg", "not",
+                                                        "dot",    "cross", "lt", "le",  "gt",  "ge",  "eq",
+                                                        "neq",    "and", "or", "aref", "aassign", "construct"};
+    return ops.count(op) != 0;
+}
+
+}  // namespace
+
+OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
+    OpTraits t;
+    if (is_control(ins.op)) {
+        t.control = true;
+        return t;
+    }
+    bool has_string = false;
+    for (int a : ins.args) has_string = has_string || obj.symbols[size_t(a)].type.is_string();
+    uint32_t flags = 0;
+    if (!core_operator(ins.op)) {
+        const Builtin* b = BuiltinRegistry::standard().find(ins.op);
+        if (!b) return t;  // unknown to the registry: leave it alone
+        for (const BuiltinSignature& s : b->signatures) flags |= s.flags;
+    }
+    constexpr uint32_t kScene = kNotConstant | kQueriesHost | kCallsLights | kUsesTextures | kTracesRays |
+                                kSideEffects | kNeedsDerivatives | kAlwaysVarying;
+    t.removable = !(flags & kSideEffects);
+    t.foldable = t.removable && !(flags & kScene);
+    t.repeatable = t.removable && !(flags & (kNotConstant | kTracesRays | kQueriesHost));
+    t.whole_write = ins.written == 1u && !partial_write(ins.op) && !(flags & kQueriesHost);
+    // Strings name spaces, patterns and formats, which can fail at run time;
+    // aref fails out of range.
+    t.hoistable = t.foldable && !has_string && ins.op != "aref" && !partial_write(ins.op);
+    return t;
+}
+
+CodeEdit::CodeEdit(const ShaderObject& obj) : removed_(obj.code.size(), 0), inserted_(obj.code.size() + 1) {}
+
+void CodeEdit::remove_range(int begin, int end) {
+    for (int pc = begin; pc < end; ++pc) remove(pc);
+}
+
+bool CodeEdit::empty() const {
+    return std::none_of(removed_.begin(), removed_.end(), [](uint8_t r) { return r != 0; }) &&
+           std::all_of(inserted_.begin(), inserted_.end(), [](const auto& v) { return v.empty(); });
+}
+
+void CodeEdit::apply(ShaderObject& obj) {
+    size_t n = obj.code.size();
+    std::vector<int> where(n + 1, 0);  // the new index of old instruction pc's first emitted instruction
+    std::vector<Instruction> code;
+    std::vector<int> moved;  // per new instruction: its old index, -1 for insertions
+    for (size_t pc = 0; pc <= n; ++pc) {
+        where[pc] = int(code.size());
+        for (Instruction& ins : inserted_[pc]) {
+            code.push_back(std::move(ins));
+            moved.push_back(-1);
+        }
+        if (pc < n && !removed_[pc]) {
+            code.push_back(std::move(obj.code[pc]));
+            moved.push_back(int(pc));
+        }
+    }
+    auto remap = [&](int t) { return t < 0 ? t : where[size_t(std::min<int>(t, int(n)))]; };
+    for (size_t i = 0; i < code.size(); ++i)
+        if (moved[i] >= 0)
+            for (int& j : code[i].jump) j = remap(j);
+    obj.main_begin = remap(obj.main_begin);
+    for (Symbol& s : obj.symbols)
+        if (s.has_init_code()) s.init_begin = remap(s.init_begin), s.init_end = remap(s.init_end);
+    obj.code = std::move(code);
+    removed_.assign(obj.code.size(), 0);
+    inserted_.assign(obj.code.size() + 1, {});
+}
+
+bool reads_operand(const Instruction& ins, size_t i) { return !ins.writes(i) || partial_write(ins.op); }
+
+SymbolUses count_uses(const ShaderObject& obj) {
+    SymbolUses u;
+    u.reads.assign(obj.symbols.size(), 0);
+    u.writes.assign(obj.symbols.size(), 0);
+    for (const Instruction& ins : obj.code)
+        for (size_t i = 0; i < ins.args.size(); ++i) {
+            if (reads_operand(ins, i)) ++u.reads[size_t(ins.args[i])];
+            if (ins.writes(i)) ++u.writes[size_t(ins.args[i])];
+        }
+    return u;
+}
+
+int constant_symbol(ShaderObject& obj, TypeDesc type, const ConstValue& value) {
+    for (size_t i = 0; i < obj.symbols.size(); ++i) {
+        const Symbol& s = obj.symbols[i];
+        if (s.kind != SymbolKind::Const || !(s.type == type) || s.value.strings != value.strings) continue;
+        // Bit for bit, so that -0 and 0 stay apart.
+        if (s.value.floats.size() == value.floats.size() &&
+            std::equal(s.value.floats.begin(), s.value.floats.end(), value.floats.begin(),
+                       [](float a, float b) { return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b); }))
+            return int(i);
+    }
+    Symbol s;
+    s.name = "$k" + std::to_string(obj.symbols.size());
+    s.type = type;
+    s.kind = SymbolKind::Const;
+    s.value = value;
+    obj.symbols.push_back(std::move(s));
+    return int(obj.symbols.size() - 1);
+}
+
+void drop_unused_symbols(ShaderObject& obj) {
+    std::vector<uint8_t> used(obj.symbols.size(), 0);
+    for (const Instruction& ins : obj.code)
+        for (int a : ins.args) used[size_t(a)] = 1;
+    std::vector<int> index(obj.symbols.size(), -1);
+    std::vector<Symbol> kept;
+    for (size_t i = 0; i < obj.symbols.size(); ++i) {
+        if (!used[i] && !observable(obj.symbols[i])) continue;
+        index[i] = int(kept.size());
+        kept.push_back(std::move(obj.symbols[i]));
+    }
+    obj.symbols = std::move(kept);
+    for (Instruction& ins : obj.code)
+        for (int& a : ins.args) a = index[size_t(a)];
+}
+
+}  // namespace sheen

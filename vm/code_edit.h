@@ -1,0 +1,82 @@
+// What the optimizer's passes need to know about instructions, and how they
+// edit the code: control constructs and their extents, the straight-line
+// regions between them, what an op may do besides computing its results,
+// and the one place where instructions are removed, inserted and renumbered.
+#pragma once
+
+#include "object.h"
+
+#include <string>
+#include <vector>
+
+namespace sheen {
+
+// if, loop, break, continue, functioncall, return, illuminance, illuminate,
+// solar and gather: the instructions that change the run mask.
+bool is_control(const std::string& op);
+// Where a construct's extent ends (the instruction after its last block);
+// -1 for break, continue and return, which have none.
+int construct_end(const Instruction&);
+
+// Bit i is set for the first instruction of each straight-line region: every
+// control instruction and the one after it, every jump target, main_begin
+// and the bounds of parameter init code. Inside a region every instruction
+// runs once, in order, under the same run mask.
+std::vector<uint8_t> region_starts(const ShaderObject&);
+
+// What an op may do besides writing its results.
+struct OpTraits {
+    bool control = false;
+    bool removable = false;     // no effect but its results: dead when they are
+    bool foldable = false;      // with constant inputs, its results are constants known now
+    bool repeatable = false;    // the same inputs give the same results (CSE)
+    bool whole_write = false;   // writes all of argument 0 and nothing else
+    bool hoistable = false;     // may run where it was not asked for (no errors, no host)
+};
+OpTraits op_traits(const ShaderObject&, const Instruction&);
+
+// Kernels that write only part of their result (an element, a component)
+// and keep the rest, so that their result's old value matters.
+bool partial_write(const std::string& op);
+
+// Symbols whose values outlive the code: globals and parameters (the host and
+// message passing read them). Writes to them are never dead.
+bool observable(const Symbol&);
+
+// Edits to a shader's code, applied at once by apply(): instructions to
+// remove, and instructions to insert before others. Jump targets, main_begin
+// and init ranges follow the instructions they named; a target whose
+// instruction was removed moves to the next one kept, and a target of an
+// instruction with insertions before it moves to the first insertion.
+class CodeEdit {
+public:
+    explicit CodeEdit(const ShaderObject& obj);
+    void remove(int pc) { removed_[size_t(pc)] = 1; }
+    void remove_range(int begin, int end);
+    bool removed(int pc) const { return removed_[size_t(pc)] != 0; }
+    void insert_before(int pc, Instruction ins) { inserted_[size_t(pc)].push_back(std::move(ins)); }
+    bool empty() const;
+    void apply(ShaderObject& obj);
+
+private:
+    std::vector<uint8_t> removed_;
+    std::vector<std::vector<Instruction>> inserted_;  // per pc, and one past the end
+};
+
+// Per symbol: how many instructions read it and how many write it. An
+// instruction that writes part of its result (partial_write) also reads it.
+struct SymbolUses {
+    std::vector<int> reads, writes;
+};
+SymbolUses count_uses(const ShaderObject&);
+// Whether instruction operand i is read (not written, or written in part).
+bool reads_operand(const Instruction&, size_t i);
+
+// A constant symbol holding `value` of `type`, reusing an equal one.
+int constant_symbol(ShaderObject&, TypeDesc type, const ConstValue& value);
+
+// Drops the temporaries, locals and constants no instruction uses, and
+// renumbers the others (keeping their order).
+void drop_unused_symbols(ShaderObject&);
+
+}  // namespace sheen

@@ -1,0 +1,130 @@
+// Copy propagation, within straight-line regions (where every instruction
+// runs under the same run mask, so a copy made at some points is read back
+// at the same points):
+// - after `assign a b`, reads of `a` read `b` (or b's constant) until either
+//   is written again;
+// - `op t ...; ... assign x t`, with t a temporary read only there, becomes
+//   `op x ...` when nothing in between touches x.
+#include "code_edit.h"
+#include "optimize.h"
+
+#include <unordered_map>
+
+namespace sheen {
+
+namespace {
+
+bool plain_value(const Symbol& s) { return s.type.arraylen == 0; }
+
+// After instruction pc, copies[a] == b when a holds b's value.
+class CopyTable {
+public:
+    int source(int sym) const {
+        auto it = copies_.find(sym);
+        return it == copies_.end() ? sym : it->second;
+    }
+    void written(int sym) {
+        copies_.erase(sym);
+        for (auto it = copies_.begin(); it != copies_.end();)
+            it = it->second == sym ? copies_.erase(it) : std::next(it);
+    }
+    void copy(int dst, int src) { copies_[dst] = src; }
+    void clear() { copies_.clear(); }
+
+private:
+    std::unordered_map<int, int> copies_;
+};
+
+bool is_copy(const ShaderObject& obj, const Instruction& ins) {
+    if (ins.op != "assign" || ins.args.size() != 2 || ins.written != 1u) return false;
+    const Symbol &d = obj.symbols[size_t(ins.args[0])], &s = obj.symbols[size_t(ins.args[1])];
+    return d.type == s.type && plain_value(d) && plain_value(s) && ins.args[0] != ins.args[1];
+}
+
+// Entries from elsewhere: jump targets and the bounds of main and init code.
+std::vector<uint8_t> entries(const ShaderObject& obj) {
+    std::vector<uint8_t> e(obj.code.size() + 1, 0);
+    auto mark = [&](int pc) {
+        if (pc >= 0 && size_t(pc) <= obj.code.size()) e[size_t(pc)] = 1;
+    };
+    mark(obj.main_begin);
+    for (const Symbol& s : obj.symbols)
+        if (s.has_init_code()) mark(s.init_begin), mark(s.init_end);
+    for (const Instruction& ins : obj.code)
+        for (int j : ins.jump) mark(j);
+    return e;
+}
+
+bool forward_copies(ShaderObject& obj) {
+    bool changed = false;
+    std::vector<uint8_t> entry = entries(obj);
+    CopyTable table;
+    for (size_t pc = 0; pc < obj.code.size(); ++pc) {
+        if (entry[pc]) table.clear();
+        Instruction& ins = obj.code[pc];
+        // A loop reads its condition after its condition block, not here.
+        if (ins.op != "loop")
+            for (size_t i = 0; i < ins.args.size(); ++i) {
+                if (ins.writes(i)) continue;
+                int src = table.source(ins.args[i]);
+                if (src != ins.args[i]) ins.args[i] = src, changed = true;
+            }
+        if (is_control(ins.op)) {
+            table.clear();
+            continue;
+        }
+        for (size_t i = 0; i < ins.args.size(); ++i)
+            if (ins.writes(i)) table.written(ins.args[i]);
+        if (is_copy(obj, ins)) table.copy(ins.args[0], ins.args[1]);
+    }
+    return changed;
+}
+
+// `op t ...; assign x t` -> `op x ...`.
+bool write_through(ShaderObject& obj) {
+    std::vector<uint8_t> start = region_starts(obj);
+    SymbolUses uses = count_uses(obj);
+    CodeEdit edit(obj);
+    bool changed = false;
+    for (size_t pc = 0; pc < obj.code.size(); ++pc) {
+        const Instruction& def = obj.code[pc];
+        if (is_control(def.op) || def.written != 1u || def.args.empty() || partial_write(def.op)) continue;
+        int t = def.args[0];
+        const Symbol& st = obj.symbols[size_t(t)];
+        if (st.kind != SymbolKind::Temp || !plain_value(st) || uses.reads[size_t(t)] != 1 || uses.writes[size_t(t)] != 1)
+            continue;
+        // Find the copy out of t in the same region.
+        for (size_t k = pc + 1; k < obj.code.size() && !start[k]; ++k) {
+            Instruction& use = obj.code[k];
+            bool reads_t = false;
+            for (size_t i = 0; i < use.args.size(); ++i) reads_t = reads_t || use.args[i] == t;
+            if (!reads_t) continue;
+            if (!is_copy(obj, use) || use.args[1] != t) break;
+            int x = use.args[0];
+            const Symbol& sx = obj.symbols[size_t(x)];
+            if (sx.storage == Storage::Uniform && st.storage == Storage::Varying) break;
+            // Nothing from the def to the copy may touch x, and the def must
+            // not read x (kernels do not expect their result to alias an input).
+            bool touched = false;
+            for (size_t j = pc; j < k && !touched; ++j)
+                for (int a : obj.code[j].args) touched = touched || a == x;
+            if (touched) break;
+            obj.code[pc].args[0] = x;
+            edit.remove(int(k));
+            changed = true;
+            break;
+        }
+    }
+    edit.apply(obj);
+    return changed;
+}
+
+}  // namespace
+
+bool propagate_copies(ShaderObject& obj) {
+    bool changed = forward_copies(obj);
+    changed |= write_through(obj);
+    return changed;
+}
+
+}  // namespace sheen

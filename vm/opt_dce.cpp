@@ -1,0 +1,76 @@
+// Dead code: instructions whose every result is a local or temporary that
+// nothing reads, and stores that a later whole write in the same region
+// overwrites before anything reads them. Globals and parameters are always
+// live: the host, derivatives and message passing can read them.
+#include "code_edit.h"
+#include "optimize.h"
+
+#include <unordered_map>
+
+namespace sheen {
+
+namespace {
+
+bool unread_results(const ShaderObject& obj, const Instruction& ins, const SymbolUses& uses) {
+    bool any = false;
+    for (size_t i = 0; i < ins.args.size(); ++i) {
+        if (!ins.writes(i)) continue;
+        int sym = ins.args[i];
+        if (observable(obj.symbols[size_t(sym)]) || uses.reads[size_t(sym)] > 0) return false;
+        any = true;
+    }
+    return any;
+}
+
+bool remove_unread(ShaderObject& obj) {
+    bool changed = false;
+    for (bool again = true; again;) {
+        again = false;
+        SymbolUses uses = count_uses(obj);
+        CodeEdit edit(obj);
+        for (size_t pc = 0; pc < obj.code.size(); ++pc) {
+            const Instruction& ins = obj.code[pc];
+            if (!op_traits(obj, ins).removable || !unread_results(obj, ins, uses)) continue;
+            edit.remove(int(pc));
+            again = changed = true;
+        }
+        edit.apply(obj);
+    }
+    return changed;
+}
+
+bool remove_overwritten(ShaderObject& obj) {
+    std::vector<uint8_t> start = region_starts(obj);
+    CodeEdit edit(obj);
+    bool changed = false;
+    std::unordered_map<int, size_t> pending;  // symbol -> its last whole write, not read since
+    for (size_t pc = 0; pc < obj.code.size(); ++pc) {
+        if (start[pc]) pending.clear();
+        const Instruction& ins = obj.code[pc];
+        for (size_t i = 0; i < ins.args.size(); ++i)
+            if (reads_operand(ins, i)) pending.erase(ins.args[i]);
+        OpTraits traits = op_traits(obj, ins);
+        for (size_t i = 0; i < ins.args.size(); ++i)
+            if (ins.writes(i) && !(i == 0 && traits.whole_write)) pending.erase(ins.args[i]);
+        if (!traits.whole_write || !traits.removable) continue;
+        int sym = ins.args[0];
+        if (observable(obj.symbols[size_t(sym)]) || obj.symbols[size_t(sym)].type.arraylen != 0) continue;
+        if (auto it = pending.find(sym); it != pending.end()) {
+            edit.remove(int(it->second));
+            changed = true;
+        }
+        pending[sym] = pc;
+    }
+    edit.apply(obj);
+    return changed;
+}
+
+}  // namespace
+
+bool eliminate_dead_code(ShaderObject& obj) {
+    bool changed = remove_overwritten(obj);
+    changed |= remove_unread(obj);
+    return changed;
+}
+
+}  // namespace sheen

@@ -1,0 +1,81 @@
+#include "optimize.h"
+
+#include "code_edit.h"
+#include "needs.h"
+
+namespace sheen {
+
+namespace {
+
+struct PassSwitch {
+    const char* name;
+    bool OptimizeOptions::*flag;
+    int level;  // the lowest -O level that runs it
+};
+
+const PassSwitch kPasses[] = {
+    {"const-fold", &OptimizeOptions::const_fold, 1},
+    {"algebra", &OptimizeOptions::algebra, 1},
+    {"copy-prop", &OptimizeOptions::copy_prop, 1},
+    {"dce", &OptimizeOptions::dead_code, 1},
+    {"branches", &OptimizeOptions::branches, 1},
+    {"cse", &OptimizeOptions::cse, 2},
+    {"uniform-demotion", &OptimizeOptions::uniform_demotion, 2},
+    {"hoist", &OptimizeOptions::hoist, 2},
+    {"coalesce", &OptimizeOptions::coalesce, 2},
+};
+
+}  // namespace
+
+OptimizeOptions OptimizeOptions::level(int level) {
+    OptimizeOptions o;
+    for (const PassSwitch& p : kPasses) o.*p.flag = level >= p.level;
+    return o;
+}
+
+bool OptimizeOptions::disable(std::string_view name) {
+    for (const PassSwitch& p : kPasses)
+        if (name == p.name) return this->*p.flag = false, true;
+    return false;
+}
+
+const std::vector<std::string>& OptimizeOptions::pass_names() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (const PassSwitch& p : kPasses) n.push_back(p.name);
+        return n;
+    }();
+    return names;
+}
+
+bool OptimizeOptions::any() const {
+    for (const PassSwitch& p : kPasses)
+        if (this->*p.flag) return true;
+    return false;
+}
+
+void optimize(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
+    if (!o.any()) return;
+    split_temporaries(obj);
+    // The passes feed each other (a fold makes a constant branch, a removed
+    // branch makes a copy local, ...): run them until none changes anything.
+    // Every pass only shrinks the code or moves it out of loops, so this ends;
+    // the bound is a guard.
+    for (int round = 0; round < 32; ++round) {
+        bool changed = false;
+        if (o.const_fold || o.algebra) changed |= fold_constants(obj, o.const_fold, o.algebra, frame);
+        if (o.copy_prop) changed |= propagate_copies(obj);
+        if (o.branches) changed |= simplify_branches(obj);
+        if (o.cse) changed |= eliminate_common_subexpressions(obj);
+        if (o.dead_code) changed |= eliminate_dead_code(obj);
+        if (o.hoist) changed |= hoist_loop_invariants(obj);
+        if (o.uniform_demotion) changed |= demote_to_uniform(obj);
+        if (!changed) break;
+    }
+    // Coalescing last: it makes temporaries multiply written, which the
+    // other passes would then leave alone.
+    if (o.coalesce) coalesce_temporaries(obj);
+    compute_needs(obj);
+}
+
+}  // namespace sheen

@@ -1,0 +1,61 @@
+// The optimizer: passes over a shader's code that keep its results and make
+// it smaller. slc runs them at -O1/-O2; ShaderInstance::specialize() runs
+// them again once an instance's parameter values are known. Each pass has a
+// name, which `slc -fno-NAME` turns off (docs/optimizer.md lists them).
+#pragma once
+
+#include "object.h"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sheen {
+
+class ShadingHost;
+
+struct OptimizeOptions {
+    bool const_fold = true;        // const-fold: built-ins and operators with constant inputs
+    bool algebra = true;           // algebra: x*1, x+0, x*0 and friends (see docs/optimizer.md)
+    bool copy_prop = true;         // copy-prop: reads of a copy read its source; op-then-copy writes directly
+    bool dead_code = true;         // dce: results no one reads, stores overwritten before a read
+    bool cse = true;               // cse: an op repeated with the same inputs reuses the first result
+    bool branches = true;          // branches: constant conditions, empty constructs, calls without return
+    bool uniform_demotion = true;  // uniform-demotion: what has only uniform inputs runs once per grid
+    bool hoist = true;             // hoist: loop-invariant work moves before the loop
+    bool coalesce = true;          // coalesce: temporaries with disjoint lives share storage
+
+    // -O0 runs nothing; -O1 the local passes (fold, algebra, copies, dead
+    // code, branches); -O2 (and up) everything.
+    static OptimizeOptions level(int level);
+    // Turns a pass off by its name; false if there is no such pass.
+    bool disable(std::string_view name);
+    static const std::vector<std::string>& pass_names();
+    bool any() const;
+};
+
+// Host answers that hold for a whole frame: specialization folds option()
+// and rendererinfo() calls with them. attribute() is never folded, since
+// one instance can shade primitives of different attributes.
+struct FrameQueries {
+    ShadingHost* host = nullptr;
+};
+
+// Runs the passes to a fixed point, then recomputes the needs (compute_needs).
+void optimize(ShaderObject&, const OptimizeOptions&, FrameQueries frame = {});
+
+// The passes, for tests and for optimize(). Each returns whether it changed
+// the code. Passes keep the code valid: jumps, extents and init ranges stay
+// consistent, and symbols are only added (drop_unused_symbols compacts).
+bool fold_constants(ShaderObject&, bool constants, bool algebra, FrameQueries frame);
+bool propagate_copies(ShaderObject&);
+bool eliminate_dead_code(ShaderObject&);
+bool eliminate_common_subexpressions(ShaderObject&);
+bool simplify_branches(ShaderObject&);
+bool demote_to_uniform(ShaderObject&);
+bool hoist_loop_invariants(ShaderObject&);
+bool coalesce_temporaries(ShaderObject&);
+// The inverse: each life of a coalesced temporary gets its own symbol again.
+bool split_temporaries(ShaderObject&);
+
+}  // namespace sheen
