@@ -2,6 +2,7 @@
 // results, in the manner of OSL's testshade.
 #include "execute.h"
 #include "grid.h"
+#include "param_info.h"
 #include "shader.h"
 
 #include <sheen/version.h>
@@ -9,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -57,6 +59,14 @@ std::vector<float> numbers(const NamedValues& nv) {
         if (!is_number(s)) throw sheen::UsageError(fmt::format("'{}': '{}' is not a number", nv.name, s));
         v.push_back(std::strtof(s.c_str(), nullptr));
     }
+    return v;
+}
+
+// Host data for --option and --attribute: numbers, or one string.
+sheen::HostValue host_value(const NamedValues& nv) {
+    sheen::HostValue v;
+    if (nv.values.size() == 1 && !is_number(nv.values[0])) v.strings = nv.values;
+    else v.floats = numbers(nv);
     return v;
 }
 
@@ -109,18 +119,22 @@ int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     std::vector<NamedValues> params = take_named(args, "--param");
     std::vector<NamedValues> globals = take_named(args, "--global");
+    std::vector<NamedValues> host_options = take_named(args, "--option");
+    std::vector<NamedValues> host_attributes = take_named(args, "--attribute");
 
     CLI::App app{"slrun: shade a test grid with a compiled shader.\n"
                  "The grid is the unit square u, v in [0,1] at z = 1 in camera space, seen from the origin\n"
                  "(P = (u, v, 1), N = (0, 0, -1), s = u, t = v; see Grid::unit_square).\n"
                  "  --param NAME VALUE...   set a shader parameter (one string, or numbers)\n"
-                 "  --global NAME VALUE...  set a predefined variable to one value for every point",
+                 "  --global NAME VALUE...  set a predefined variable to one value for every point\n"
+                 "  --option NAME VALUE...  what option(\"NAME\", v) finds (NAME as \"user:pass\")\n"
+                 "  --attribute NAME VALUE...  what attribute(\"NAME\", v) finds",
                  "slrun"};
     std::string shader;
     std::vector<int> size = {1, 1};
     std::vector<std::string> prints;
     std::vector<std::string> images;
-    bool stats = false, debugnan = false, check_uninit = false;
+    bool stats = false, debugnan = false, check_uninit = false, no_specialize = false, needs = false;
     std::string math = "precise";
     uint64_t budget = sheen::ShadingOptions{}.instruction_budget;
     app.add_option("shader", shader, "compiled shader (.slo)")->required();
@@ -132,6 +146,8 @@ int main(int argc, char** argv) {
     app.add_flag("--debugnan", debugnan, "report the first instruction that produces a NaN or an infinity");
     app.add_flag("--check-uninitialized", check_uninit, "report reads of unassigned variables");
     app.add_option("--budget", budget, "instructions per grid before a run is stopped as runaway");
+    app.add_flag("--no-specialize", no_specialize, "run the code as compiled, without folding the parameters' values");
+    app.add_flag("--needs", needs, "print what the code that runs needs (after specialization), as sltell --json does");
     app.set_version_flag("--version", fmt::format("slrun (Sheen) {}", SHEEN_VERSION_STRING));
     std::reverse(args.begin(), args.end());
     try {
@@ -156,6 +172,13 @@ int main(int argc, char** argv) {
         sheen::Grid grid = sheen::Grid::unit_square(size[0], size[1]);
         for (const NamedValues& g : globals) grid.set_uniform(g.name, numbers(g));
         sheen::DefaultHost host;
+        for (const NamedValues& o : host_options) host.set_option(o.name, host_value(o));
+        for (const NamedValues& a : host_attributes) host.set_attribute(a.name, host_value(a));
+        auto specialize_start = std::chrono::steady_clock::now();
+        if (!no_specialize) instance.specialize(sheen::FrameQueries{&host});
+        double specialize_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - specialize_start).count();
+        if (needs) std::cout << sheen::needs_json(instance.runnable().object()).dump(2) << '\n';
         sheen::ShadingOptions options;
         options.math = math == "fast" ? sheen::MathMode::Fast : sheen::MathMode::Precise;
         options.debug_nan = debugnan;
@@ -185,9 +208,11 @@ int main(int argc, char** argv) {
         }
         if (stats) {
             const sheen::ExecutionStats& s = exec.stats();
-            std::cerr << fmt::format("slrun: {} points, {:.3f} ms, {:.1f} ns/point, {} instructions, {} point-instructions\n",
+            std::cerr << fmt::format("slrun: {} points, {:.3f} ms, {:.1f} ns/point, {} instructions, {} point-instructions"
+                                     ", {:.2f} per point, specialization {:.3f} ms\n",
                                      grid.npoints(), seconds * 1e3, seconds * 1e9 / grid.npoints(), s.instructions,
-                                     s.point_instructions);
+                                     s.point_instructions, double(s.point_instructions) / grid.npoints(),
+                                     specialize_seconds * 1e3);
         }
         return ok ? 0 : kExitRuntimeError;
     } catch (const sheen::ObjectFormatError& e) {

@@ -18,7 +18,7 @@ int floats_per_element(TypeDesc t) { return t.base == BaseType::String ? 0 : t.c
 }  // namespace
 
 Execution::Execution(const ShaderInstance& instance, ShadingHost& host, ShadingOptions options)
-    : instance_(instance), master_(instance.master()), object_(master_.object()), host_(host), options_(options) {}
+    : instance_(instance), master_(instance.runnable()), object_(master_.object()), host_(host), options_(options) {}
 
 // ---- storage ----------------------------------------------------------------------
 

@@ -68,6 +68,9 @@ ordered_json param_json(const Symbol& s) {
     };
 }
 
+
+}  // namespace
+
 ordered_json needs_json(const ShaderObject& o) {
     return {
         {"globals_read", o.globals_read},
@@ -79,8 +82,6 @@ ordered_json needs_json(const ShaderObject& o) {
         {"textures", o.textures},
     };
 }
-
-}  // namespace
 
 std::string param_declaration(const Symbol& s) {
     return fmt::format("{}parameter {} {}", s.output ? "output " : "", storage_name(s.storage), s.type.name());

@@ -25,6 +25,9 @@ std::string param_declaration(const Symbol&);
 // `(computed when the shader runs)` when init code computes it.
 std::string default_value_text(const Symbol&);
 
+// The "needs" member of the --json object: what running the code can reach.
+nlohmann::ordered_json needs_json(const ShaderObject&);
+
 // The --json object; the schema is in docs/sltell-json.md.
 nlohmann::ordered_json param_info_json(const ShaderObject&);
 

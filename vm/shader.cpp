@@ -182,6 +182,7 @@ int ShaderInstance::checked_param(std::string_view name, size_t count, bool stri
 }
 
 void ShaderInstance::set_param(std::string_view name, std::vector<float> values) {
+    runnable_.reset();
     int index = checked_param(name, values.size(), false);
     auto v = std::make_unique<ParamValue>();
     v->floats = std::move(values);
@@ -189,6 +190,7 @@ void ShaderInstance::set_param(std::string_view name, std::vector<float> values)
 }
 
 void ShaderInstance::set_param(std::string_view name, std::vector<std::string> values) {
+    runnable_.reset();
     int index = checked_param(name, values.size(), true);
     auto v = std::make_unique<ParamValue>();
     v->strings = std::move(values);
@@ -196,6 +198,7 @@ void ShaderInstance::set_param(std::string_view name, std::vector<std::string> v
 }
 
 void ShaderInstance::set_varying_param(std::string_view name, std::vector<float> planes, int npoints) {
+    runnable_.reset();
     if (npoints < 1) throw UsageError("a varying parameter needs at least one point");
     int index = master_->param(name);
     if (index < 0) throw UsageError(fmt::format("shader '{}' has no parameter '{}'", master_->object().name, name));

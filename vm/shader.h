@@ -6,8 +6,12 @@
 
 #include "kernel.h"
 #include "object.h"
+#include "optimize.h"
 
+#include <map>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -53,11 +57,20 @@ public:
     // runs once, for every point, before anything can read the symbol).
     bool cleared_each_run(int symbol) const { return cleared_[size_t(symbol)] != 0; }
 
+    // The master specialized for these constant parameter values (see
+    // ShaderInstance::specialize), made once per distinct set of values and
+    // kept for the master's lifetime. Thread-safe.
+    std::shared_ptr<const ShaderMaster> specialized(const std::string& key,
+                                                    const std::function<ShaderObject()>& make) const;
+    size_t specializations() const;
+
 private:
     ShaderObject object_;
     std::vector<PreparedOp> ops_;
     std::vector<int> operands_;
     std::vector<uint8_t> cleared_;  // per symbol
+    mutable std::mutex cache_mutex_;
+    mutable std::map<std::string, std::shared_ptr<const ShaderMaster>> cache_;
 
     void fold_assigns();
     void find_cleared();
@@ -88,8 +101,23 @@ public:
     // The value the host bound to a parameter symbol, or null (the default applies).
     const ParamValue* bound(int symbol) const;
 
+    // Specializes the code for the parameter values bound now (call it after
+    // the last set_param, before the first grid): uniform parameters that
+    // the code never writes become constants (the bound value, or a
+    // constant default), and the optimizer folds them, removes the branches
+    // they decide and the work whose results are no longer used, and
+    // recomputes the needs. Varying parameters, parameters bound to
+    // per-point values, and defaults computed by init code or given in a
+    // named space are not folded. With `frame`, option() and rendererinfo()
+    // calls fold too. Setting a parameter afterwards undoes it.
+    void specialize(FrameQueries frame = {}, const OptimizeOptions& options = OptimizeOptions::level(2));
+    bool specialized() const { return runnable_ != nullptr; }
+    // What runs: the specialized master, or the master itself.
+    const ShaderMaster& runnable() const { return runnable_ ? *runnable_ : *master_; }
+
 private:
     std::shared_ptr<const ShaderMaster> master_;
+    std::shared_ptr<const ShaderMaster> runnable_;  // null until specialize()
     std::vector<std::unique_ptr<ParamValue>> values_;  // per symbol
 
     int checked_param(std::string_view name, size_t count, bool strings) const;

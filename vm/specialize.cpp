@@ -1,0 +1,115 @@
+// Instance-time specialization (ShaderInstance::specialize): the constant
+// parameters become constants in a copy of the code, which the optimizer
+// then shrinks. The result is cached in the master under a key made of the
+// folded values (and of the frame's answers to the option() and
+// rendererinfo() calls the code makes), so instances that bind the same
+// values share one specialized master.
+#include "code_edit.h"
+#include "host.h"
+#include "shader.h"
+
+#include <bit>
+#include <cstring>
+
+namespace sheen {
+
+namespace {
+
+// Whether any instruction outside the parameter's own init code writes it.
+bool written_by_code(const ShaderObject& obj, int symbol) {
+    const Symbol& p = obj.symbols[size_t(symbol)];
+    for (int pc = 0; pc < int(obj.code.size()); ++pc) {
+        if (p.has_init_code() && pc >= p.init_begin && pc < p.init_end) continue;
+        const Instruction& ins = obj.code[size_t(pc)];
+        for (size_t i = 0; i < ins.args.size(); ++i)
+            if (ins.writes(i) && ins.args[i] == symbol) return true;
+    }
+    return false;
+}
+
+// The parameter's value if it can be folded.
+const ConstValue* foldable_value(const ShaderInstance& inst, int symbol, ConstValue& scratch) {
+    const ShaderObject& obj = inst.master().object();
+    const Symbol& p = obj.symbols[size_t(symbol)];
+    if (p.kind != SymbolKind::Param || p.output || p.storage != Storage::Uniform) return nullptr;
+    if (written_by_code(obj, symbol)) return nullptr;
+    if (const ParamValue* v = inst.bound(symbol)) {
+        if (v->varying) return nullptr;
+        scratch.floats = v->floats;
+        scratch.strings = v->strings;
+        return &scratch;
+    }
+    if (p.has_init_code() || !p.space.empty()) return nullptr;
+    return &p.value;
+}
+
+void append_key(std::string& key, int symbol, const ConstValue& v) {
+    key += std::to_string(symbol) + ':';
+    for (float f : v.floats) key += std::to_string(std::bit_cast<uint32_t>(f)) + ',';
+    for (const std::string& s : v.strings) key += std::to_string(s.size()) + '"' + s;
+    key += ';';
+}
+
+// The answers the frame gives to the code's option() and rendererinfo()
+// calls with constant names: they decide what folds, so they are part of the key.
+void append_frame_key(std::string& key, const ShaderObject& obj, FrameQueries frame) {
+    if (!frame.host) return;
+    key += "frame;";
+    for (const Instruction& ins : obj.code) {
+        if ((ins.op != "option" && ins.op != "rendererinfo") || ins.args.size() < 2) continue;
+        const Symbol& name = obj.symbols[size_t(ins.args[1])];
+        if (name.kind != SymbolKind::Const || name.value.strings.empty()) continue;
+        HostValue v;
+        bool found = frame.host->query(ins.op, name.value.strings[0], v);
+        key += ins.op + '(' + name.value.strings[0] + ")=";
+        if (found) append_key(key, -1, ConstValue{v.floats, v.strings});
+        key += ';';
+    }
+}
+
+}  // namespace
+
+void ShaderInstance::specialize(FrameQueries frame, const OptimizeOptions& options) {
+    const ShaderObject& original = master_->object();
+    std::vector<std::pair<int, ConstValue>> folded;
+    std::string key;
+    for (size_t i = 0; i < original.symbols.size(); ++i) {
+        ConstValue scratch;
+        if (const ConstValue* v = foldable_value(*this, int(i), scratch)) {
+            folded.emplace_back(int(i), *v);
+            append_key(key, int(i), *v);
+        }
+    }
+    append_frame_key(key, original, frame);
+    auto make = [&] {
+        ShaderObject obj = original;
+        for (auto& [symbol, value] : folded) {
+            int k = constant_symbol(obj, obj.symbols[size_t(symbol)].type, value);
+            for (Instruction& ins : obj.code)
+                for (size_t i = 0; i < ins.args.size(); ++i)
+                    if (ins.args[i] == symbol && !ins.writes(i)) ins.args[i] = k;
+        }
+        optimize(obj, options, frame);
+        return obj;
+    };
+    runnable_ = master_->specialized(key, make);
+}
+
+std::shared_ptr<const ShaderMaster> ShaderMaster::specialized(const std::string& key,
+                                                              const std::function<ShaderObject()>& make) const {
+    {
+        std::lock_guard<std::mutex> lock(cache_mutex_);
+        if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+    }
+    // Made outside the lock: two threads may both make it; the first one kept wins.
+    auto made = std::make_shared<const ShaderMaster>(make());
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    return cache_.emplace(key, std::move(made)).first->second;
+}
+
+size_t ShaderMaster::specializations() const {
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    return cache_.size();
+}
+
+}  // namespace sheen
