@@ -6,6 +6,13 @@ foreach(run ${case_files})
   add_test(NAME testsuite.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runtest.py ${dir}
                    --bin $<TARGET_FILE_DIR:slc> --shared ${SHEEN_SHARED_DIR})
+  # The same case without the optimizer, and without specialization: the
+  # outputs must not change (runtest.py, "variants").
+  foreach(variant O0 nospec)
+    add_test(NAME testsuite-${variant}.${name}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runtest.py ${dir}
+                     --bin $<TARGET_FILE_DIR:slc> --shared ${SHEEN_SHARED_DIR} --variant ${variant})
+  endforeach()
 endforeach()
 
 # The course-notes shaders of ../shared must compile, or fail as their table says.

@@ -12,7 +12,15 @@ The commands find slc, sltell, ... on PATH (the build's bin folder first),
 the shared folder of the project in $SHARED, and this folder (for its
 helpers, such as compare.py) in $TESTSUITE.
 
-    runtest.py CASE_DIR --bin BUILD/bin --shared ../shared [--update]
+A variant runs the same commands with the optimizer set another way, and
+must give the same output: `--variant O0` compiles with `slc -O0` and runs
+`slrun --no-specialize` (no optimization at all), `--variant nospec` keeps
+slc's default -O2 and runs `slrun --no-specialize`. The tools are reached
+through small wrappers put first on PATH. A case whose output legitimately
+differs in a variant (it prints instruction counts, say) keeps that
+variant's expectation in `ref/out.VARIANT.txt`.
+
+    runtest.py CASE_DIR --bin BUILD/bin --shared ../shared [--variant V] [--update]
 """
 import argparse
 import difflib
@@ -23,7 +31,22 @@ import sys
 import tempfile
 
 
-def run_case(case, bin_dir, shared, timeout):
+VARIANT_FLAGS = {
+    "O0": {"slc": ["-O0"], "slrun": ["--no-specialize"]},
+    "nospec": {"slrun": ["--no-specialize"]},
+}
+
+
+def write_wrappers(folder, bin_dir, variant):
+    """Scripts named like the tools that call them with the variant's flags."""
+    for tool, flags in VARIANT_FLAGS[variant].items():
+        path = os.path.join(folder, tool)
+        with open(path, "w") as f:
+            f.write(f'#!/bin/sh\nexec "{os.path.join(os.path.abspath(bin_dir), tool)}" {" ".join(flags)} "$@"\n')
+        os.chmod(path, 0o755)
+
+
+def run_case(case, bin_dir, shared, timeout, variant=None):
     with open(os.path.join(case, "run")) as f:
         commands = [l.rstrip("\n") for l in f if l.strip() and not l.lstrip().startswith("#")]
     env = dict(os.environ)
@@ -33,6 +56,11 @@ def run_case(case, bin_dir, shared, timeout):
     env["LC_ALL"] = "C"
     out = []
     with tempfile.TemporaryDirectory(prefix="sheen-test-") as scratch:
+        if variant:
+            wrappers = os.path.join(scratch, "variant-bin")
+            os.mkdir(wrappers)
+            write_wrappers(wrappers, bin_dir, variant)
+            env["PATH"] = wrappers + os.pathsep + env["PATH"]
         work = os.path.join(scratch, os.path.basename(case))
         shutil.copytree(case, work, ignore=shutil.ignore_patterns("ref"))
         for cmd in commands:
@@ -53,13 +81,16 @@ def main():
     ap.add_argument("case")
     ap.add_argument("--bin", required=True)
     ap.add_argument("--shared", required=True)
+    ap.add_argument("--variant", choices=sorted(VARIANT_FLAGS), help="run with the optimizer set another way")
     ap.add_argument("--update", action="store_true", help="write the output as the new reference")
     ap.add_argument("--timeout", type=float, default=60)
     args = ap.parse_args()
 
     case = os.path.abspath(args.case)
-    got = run_case(case, args.bin, args.shared, args.timeout)
+    got = run_case(case, args.bin, args.shared, args.timeout, args.variant)
     ref_path = os.path.join(case, "ref", "out.txt")
+    if args.variant and (args.update or os.path.exists(os.path.join(case, "ref", f"out.{args.variant}.txt"))):
+        ref_path = os.path.join(case, "ref", f"out.{args.variant}.txt")
     if args.update:
         os.makedirs(os.path.dirname(ref_path), exist_ok=True)
         with open(ref_path, "w") as f:

@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
     app.add_option("-D", options.defines, "define a macro: NAME or NAME=VALUE");
     app.add_option("-U", options.undefines, "undefine a macro");
     app.add_option("-O", opt_level, "optimization level: 0 (none), 1 (local passes) or 2 (all; the default)")
-        ->check(CLI::Range(0, 2));
+        ->check(CLI::Range(0, 2))
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // as cc does: the last -O wins
     std::vector<std::string> no_pass;
     for (const std::string& name : sheen::OptimizeOptions::pass_names()) no_pass.push_back("no-" + name);
     app.add_option("-f", pass_switches, fmt::format("-fno-PASS turns one optimizer pass off: {}",
