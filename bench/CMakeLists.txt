@@ -16,7 +16,8 @@ set(bench_slo_dir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
 set(bench_objects)
 foreach(source ${SHEEN_SHARED_DIR}/bench-shaders/bench_arith.sl ${SHEEN_SHARED_DIR}/bench-shaders/bench_plastic.sl
                ${SHEEN_SHARED_DIR}/bench-shaders/bench_null.sl ${CMAKE_CURRENT_SOURCE_DIR}/velvet_fixed_light.sl
-               ${CMAKE_CURRENT_SOURCE_DIR}/bench_uniform.sl)
+               ${CMAKE_CURRENT_SOURCE_DIR}/bench_uniform.sl ${CMAKE_SOURCE_DIR}/stdlib/plastic.sl
+               ${SHEEN_SHARED_DIR}/seed-shaders/expensive.sl)
   get_filename_component(name ${source} NAME_WE)
   set(object ${bench_slo_dir}/${name}.slo)
   add_custom_command(
@@ -38,6 +39,12 @@ add_dependencies(sheen_bench bench_shaders)
 # that they compute the interpreter's exact values ("the native limit with
 # AVX2" of ../shared/bench-shaders/README.md). Only this benchmark needs AVX2.
 set_source_files_properties(native_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-mavx2;-mfma;-ffp-contract=off")
+
+# What specializing an instance costs, beside shading a grid (docs/optimizer.md).
+add_executable(sheen_specialize_bench bench_specialize.cpp)
+target_link_libraries(sheen_specialize_bench PRIVATE sheen_vm sheen_shadeops benchmark::benchmark)
+target_compile_definitions(sheen_specialize_bench PRIVATE SHEEN_BENCH_SLO_DIR="${bench_slo_dir}")
+add_dependencies(sheen_specialize_bench bench_shaders)
 
 # The speed of each math kernel in both modes (docs/numerics/math.md).
 add_executable(bench_math bench_math.cpp)

@@ -4,15 +4,24 @@
 
 #include <algorithm>
 #include <bit>
-#include <unordered_set>
+#include <unordered_map>
 
 namespace sheen {
 
+// By first letter: the passes ask this of every instruction many times.
 bool is_control(const std::string& op) {
-    static const std::unordered_set<std::string> ops = {"if",          "loop",       "break", "continue",
-                                                        "functioncall", "return",    "illuminance",
-                                                        "illuminate",  "solar",      "gather"};
-    return ops.count(op) != 0;
+    if (op.empty()) return false;
+    switch (op[0]) {
+    case 'i': return op == "if" || op == "illuminance" || op == "illuminate";
+    case 'l': return op == "loop";
+    case 'b': return op == "break";
+    case 'c': return op == "continue";
+    case 'f': return op == "functioncall";
+    case 'r': return op == "return";
+    case 's': return op == "solar";
+    case 'g': return op == "gather";
+    default: return false;
+    }
 }
 
 int construct_end(const Instruction& ins) {
@@ -44,6 +53,7 @@ std::vector<uint8_t> region_starts(const ShaderObject& obj) {
 }
 
 bool partial_write(const std::string& op) {
+    if (op.size() < 7 || (op[0] != 'a' && op[0] != 's')) return false;
     return op == "aassign" || op == "setcomp" || op == "setxcomp" || op == "setycomp" || op == "setzcomp";
 }
 
@@ -51,12 +61,25 @@ bool observable(const Symbol& s) { return s.kind == SymbolKind::Global || s.kind
 
 namespace {
 
-// The operators that are not builtins: all pure, none can fail but aref.
-bool core_operator(const std::string& op) {
-    static const std::unordered_set<std::string> ops = {"assign", "add", "sub", "mul", "div", "neg", "not",
-                                                        "dot",    "cross", "lt", "le",  "gt",  "ge",  "eq",
-                                                        "neq",    "and", "or", "aref", "aassign", "construct"};
-    return ops.count(op) != 0;
+constexpr uint32_t kUnknownOp = 1u << 31;
+
+// Every op's builtin flags (the union over its signatures) in one table:
+// the operators that are not builtins have none, and are all pure.
+uint32_t op_flags(const std::string& op) {
+    static const std::unordered_map<std::string, uint32_t> table = [] {
+        std::unordered_map<std::string, uint32_t> t;
+        for (const char* o : {"assign", "add", "sub", "mul", "div", "neg", "not", "dot", "cross", "lt", "le", "gt",
+                              "ge", "eq", "neq", "and", "or", "aref", "aassign", "construct"})
+            t[o] = 0;
+        for (const Builtin& b : BuiltinRegistry::standard().all()) {
+            uint32_t flags = 0;
+            for (const BuiltinSignature& s : b.signatures) flags |= s.flags;
+            t[b.name] = flags;
+        }
+        return t;
+    }();
+    auto it = table.find(op);
+    return it == table.end() ? kUnknownOp : it->second;
 }
 
 }  // namespace
@@ -67,14 +90,10 @@ OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
         t.control = true;
         return t;
     }
+    uint32_t flags = op_flags(ins.op);
+    if (flags & kUnknownOp) return t;  // unknown to the registry: leave it alone
     bool has_string = false;
     for (int a : ins.args) has_string = has_string || obj.symbols[size_t(a)].type.is_string();
-    uint32_t flags = 0;
-    if (!core_operator(ins.op)) {
-        const Builtin* b = BuiltinRegistry::standard().find(ins.op);
-        if (!b) return t;  // unknown to the registry: leave it alone
-        for (const BuiltinSignature& s : b->signatures) flags |= s.flags;
-    }
     constexpr uint32_t kScene = kNotConstant | kQueriesHost | kCallsLights | kUsesTextures | kTracesRays |
                                 kSideEffects | kNeedsDerivatives | kAlwaysVarying;
     t.removable = !(flags & kSideEffects);
@@ -93,12 +112,9 @@ void CodeEdit::remove_range(int begin, int end) {
     for (int pc = begin; pc < end; ++pc) remove(pc);
 }
 
-bool CodeEdit::empty() const {
-    return std::none_of(removed_.begin(), removed_.end(), [](uint8_t r) { return r != 0; }) &&
-           std::all_of(inserted_.begin(), inserted_.end(), [](const auto& v) { return v.empty(); });
-}
-
 void CodeEdit::apply(ShaderObject& obj) {
+    if (!dirty_) return;
+    dirty_ = false;
     size_t n = obj.code.size();
     std::vector<int> where(n + 1, 0);  // the new index of old instruction pc's first emitted instruction
     std::vector<Instruction> code;

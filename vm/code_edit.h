@@ -51,16 +51,17 @@ bool observable(const Symbol&);
 class CodeEdit {
 public:
     explicit CodeEdit(const ShaderObject& obj);
-    void remove(int pc) { removed_[size_t(pc)] = 1; }
+    void remove(int pc) { removed_[size_t(pc)] = 1, dirty_ = true; }
     void remove_range(int begin, int end);
     bool removed(int pc) const { return removed_[size_t(pc)] != 0; }
-    void insert_before(int pc, Instruction ins) { inserted_[size_t(pc)].push_back(std::move(ins)); }
-    bool empty() const;
+    void insert_before(int pc, Instruction ins) { inserted_[size_t(pc)].push_back(std::move(ins)), dirty_ = true; }
+    bool empty() const { return !dirty_; }
     void apply(ShaderObject& obj);
 
 private:
     std::vector<uint8_t> removed_;
     std::vector<std::vector<Instruction>> inserted_;  // per pc, and one past the end
+    bool dirty_ = false;
 };
 
 // Per symbol: how many instructions read it and how many write it. An

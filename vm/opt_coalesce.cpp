@@ -32,10 +32,10 @@ std::vector<int> region_numbers(const ShaderObject& obj) {
     return region;
 }
 
-// Whether occurrence i of the instruction starts a new life of its symbol:
-// a whole write that does not read the symbol too.
-bool starts_life(const ShaderObject& obj, const Instruction& ins, size_t i) {
-    if (i != 0 || !ins.writes(0) || is_control(ins.op) || !op_traits(obj, ins).whole_write) return false;
+// Whether the instruction's result (argument 0) starts a new life of its
+// symbol: a whole write that does not read the symbol too.
+bool starts_life(const ShaderObject& obj, const Instruction& ins) {
+    if (ins.args.empty() || !ins.writes(0) || is_control(ins.op) || !op_traits(obj, ins).whole_write) return false;
     for (size_t k = 1; k < ins.args.size(); ++k)
         if (ins.args[k] == ins.args[0]) return false;
     return true;
@@ -53,8 +53,9 @@ bool split_temporaries(ShaderObject& obj) {
     std::vector<std::vector<Occurrence>> occurrences(obj.symbols.size());
     for (int pc = 0; pc < int(obj.code.size()); ++pc) {
         const Instruction& ins = obj.code[size_t(pc)];
+        bool starts = starts_life(obj, ins);
         for (size_t i = 0; i < ins.args.size(); ++i)
-            occurrences[size_t(ins.args[i])].push_back({pc, i, starts_life(obj, ins, i)});
+            occurrences[size_t(ins.args[i])].push_back({pc, i, starts && i == 0});
     }
     bool changed = false;
     for (size_t sym = 0; sym < occurrences.size(); ++sym) {

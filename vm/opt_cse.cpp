@@ -18,7 +18,7 @@ struct Key {
     bool operator<(const Key& o) const {
         if (op != o.op) return op < o.op;
         if (inputs != o.inputs) return inputs < o.inputs;
-        return result.name() < o.result.name();
+        return std::pair(result.base, result.arraylen) < std::pair(o.result.base, o.result.arraylen);
     }
 };
 
