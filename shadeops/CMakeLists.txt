@@ -8,3 +8,6 @@ target_link_libraries(sheen_shadeops PRIVATE fmt::fmt)
 # The kernels are plain loops over planes; GCC vectorizes them at -O3 (its
 # -O2 cost model leaves most of them scalar).
 target_compile_options(sheen_shadeops PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
+# The operators compute one IEEE operation at a time, so that madd (a fused
+# mul and add) gives the bits of the two it replaces: no FMA contraction.
+set_source_files_properties(kernels_core.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -40,6 +40,27 @@ SHEEN_PLANE2(plane2_avx512, __attribute__((target("avx512f,avx512bw,avx512vl,avx
 #endif
 #undef SHEEN_PLANE2
 
+// r[i] = a[i] * b[i] + c[i], rounded after the multiply and after the add
+// (this file is compiled with -ffp-contract=off): exactly a mul then an
+// add, in one pass over the planes. The optimizer fuses them (docs/optimizer.md).
+#define SHEEN_PLANE3(NAME, ATTR)                                                                                \
+    template <bool AV, bool BV, bool CV, bool All>                                                              \
+    ATTR void NAME(float* __restrict r, const float* __restrict a, const float* __restrict b,                   \
+                   const float* __restrict c, const uint8_t* m, int n) {                                        \
+        for (int i = 0; i < n; ++i) {                                                                           \
+            float p = (AV ? a[i] : a[0]) * (BV ? b[i] : b[0]);                                                  \
+            float x = p + (CV ? c[i] : c[0]);                                                                   \
+            if constexpr (All) r[i] = x;                                                                        \
+            else r[i] = m[i] ? x : r[i];                                                                        \
+        }                                                                                                       \
+    }
+SHEEN_PLANE3(plane3_sse2, )
+#ifdef SHEEN_CORE_DISPATCH
+SHEEN_PLANE3(plane3_avx2, __attribute__((target("avx2"))))
+SHEEN_PLANE3(plane3_avx512, __attribute__((target("avx512f,avx512bw,avx512vl,avx512dq"))))
+#endif
+#undef SHEEN_PLANE3
+
 enum class Isa : uint8_t { Sse2, Avx2, Avx512 };
 
 Isa detect_isa() {
@@ -65,6 +86,34 @@ inline void plane2(float* r, const float* a, const float* b, const uint8_t* m, i
     }
 #endif
     plane2_sse2<AV, BV, All>(r, a, b, m, n, f);
+}
+
+template <bool AV, bool BV, bool CV, bool All>
+inline void plane3(float* r, const float* a, const float* b, const float* c, const uint8_t* m, int n) {
+#ifdef SHEEN_CORE_DISPATCH
+    if (n >= 16) {
+        if (kIsa == Isa::Avx512) return plane3_avx512<AV, BV, CV, All>(r, a, b, c, m, n);
+        if (kIsa == Isa::Avx2) return plane3_avx2<AV, BV, CV, All>(r, a, b, c, m, n);
+    }
+#endif
+    plane3_sse2<AV, BV, CV, All>(r, a, b, c, m, n);
+}
+
+// The eight shapes of three operands, each varying or uniform.
+template <bool All>
+void plane3_dispatch(float* r, const Arg& a, const float* ap, const Arg& b, const float* bp, const Arg& c,
+                     const float* cp, const uint8_t* m, int n) {
+    int shape = (a.varying ? 4 : 0) | (b.varying ? 2 : 0) | (c.varying ? 1 : 0);
+    switch (shape) {
+    case 7: return plane3<true, true, true, All>(r, ap, bp, cp, m, n);
+    case 6: return plane3<true, true, false, All>(r, ap, bp, cp, m, n);
+    case 5: return plane3<true, false, true, All>(r, ap, bp, cp, m, n);
+    case 4: return plane3<true, false, false, All>(r, ap, bp, cp, m, n);
+    case 3: return plane3<false, true, true, All>(r, ap, bp, cp, m, n);
+    case 2: return plane3<false, true, false, All>(r, ap, bp, cp, m, n);
+    case 1: return plane3<false, false, true, All>(r, ap, bp, cp, m, n);
+    default: return plane3<false, false, false, All>(r, ap, bp, cp, m, n);
+    }
 }
 
 template <bool All, class F>
@@ -105,6 +154,26 @@ struct Div { float operator()(float x, float y) const { return safe_div(x, y); }
 
 template <class F>
 void binary_kernel(KernelContext& ctx) { componentwise2(ctx, ctx.arg(0), ctx.arg(1), ctx.arg(2), F{}); }
+
+// madd r a b c: r = a * b + c, component by component (one-component
+// operands apply to every component).
+void madd(KernelContext& ctx) {
+    const Arg &r = ctx.arg(0), &a = ctx.arg(1), &b = ctx.arg(2), &c = ctx.arg(3);
+    for (int k = 0; k < r.comps; ++k) {
+        float* rp = r.plane(k);
+        const float* ap = a.plane(a.comps == 1 ? 0 : k);
+        const float* bp = b.plane(b.comps == 1 ? 0 : k);
+        const float* cp = c.plane(c.comps == 1 ? 0 : k);
+        if (!r.varying) {
+            float p = ap[0] * bp[0];
+            rp[0] = p + cp[0];
+        } else if (ctx.mask.all()) {
+            plane3_dispatch<true>(rp, a, ap, b, bp, c, cp, nullptr, ctx.npoints());
+        } else {
+            plane3_dispatch<false>(rp, a, ap, b, bp, c, cp, ctx.mask.bits, ctx.npoints());
+        }
+    }
+}
 
 void neg(KernelContext& ctx) { componentwise1(ctx, ctx.arg(0), ctx.arg(1), [](float x) { return -x; }); }
 void assign(KernelContext& ctx) { componentwise1(ctx, ctx.arg(0), ctx.arg(1), [](float x) { return x; }); }
@@ -340,6 +409,7 @@ void register_core_kernels(KernelTable& t) {
         t.add("mul", code, matrix_mul);
         t.add("div", code, matrix_div);
     }
+    for (const char* code : {"ffff", "tfft", "tftf", "tftt", "ttff", "ttft", "tttf", "tttt"}) t.add("madd", code, madd);
     for (const char* code : {"ff", "tt", "mm"}) t.add("neg", code, neg);
     for (const char* code : {"ff", "tt", "tf", "mm"}) t.add("assign", code, assign);
     t.add("assign", "mf", assign_float_to_matrix);

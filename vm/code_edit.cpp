@@ -69,7 +69,7 @@ uint32_t op_flags(const std::string& op) {
     static const std::unordered_map<std::string, uint32_t> table = [] {
         std::unordered_map<std::string, uint32_t> t;
         for (const char* o : {"assign", "add", "sub", "mul", "div", "neg", "not", "dot", "cross", "lt", "le", "gt",
-                              "ge", "eq", "neq", "and", "or", "aref", "aassign", "construct"})
+                              "ge", "eq", "neq", "and", "or", "aref", "aassign", "construct", "madd"})
             t[o] = 0;
         for (const Builtin& b : BuiltinRegistry::standard().all()) {
             uint32_t flags = 0;

@@ -22,6 +22,7 @@ const PassSwitch kPasses[] = {
     {"cse", &OptimizeOptions::cse, 2},
     {"uniform-demotion", &OptimizeOptions::uniform_demotion, 2},
     {"hoist", &OptimizeOptions::hoist, 2},
+    {"madd", &OptimizeOptions::madd, 2},
     {"coalesce", &OptimizeOptions::coalesce, 2},
 };
 
@@ -54,6 +55,12 @@ bool OptimizeOptions::any() const {
     return false;
 }
 
+std::string OptimizeOptions::signature() const {
+    std::string s;
+    for (const PassSwitch& p : kPasses) s += this->*p.flag ? '1' : '0';
+    return s;
+}
+
 void optimize(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
     if (!o.any()) return;
     split_temporaries(obj);
@@ -72,8 +79,11 @@ void optimize(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
         if (o.uniform_demotion) changed |= demote_to_uniform(obj);
         if (!changed) break;
     }
-    // Coalescing last: it makes temporaries multiply written, which the
-    // other passes would then leave alone.
+    // Fusion and coalescing last: a madd hides a multiply from folding and
+    // CSE, and coalesced temporaries are multiply written, which the other
+    // passes leave alone. Specialization starts by undoing both's effect on
+    // temporaries (split_temporaries; a madd folds as it is).
+    if (o.madd) fuse_multiply_adds(obj);
     if (o.coalesce) coalesce_temporaries(obj);
     compute_needs(obj);
 }

@@ -23,6 +23,7 @@ struct OptimizeOptions {
     bool branches = true;          // branches: constant conditions, empty constructs, calls without return
     bool uniform_demotion = true;  // uniform-demotion: what has only uniform inputs runs once per grid
     bool hoist = true;             // hoist: loop-invariant work moves before the loop
+    bool madd = true;              // madd: a multiply feeding an add becomes one madd (same bits)
     bool coalesce = true;          // coalesce: temporaries with disjoint lives share storage
 
     // -O0 runs nothing; -O1 the local passes (fold, algebra, copies, dead
@@ -32,6 +33,8 @@ struct OptimizeOptions {
     bool disable(std::string_view name);
     static const std::vector<std::string>& pass_names();
     bool any() const;
+    // One character per pass, '1' when it runs: equal strings, equal options.
+    std::string signature() const;
 };
 
 // Host answers that hold for a whole frame: specialization folds option()
@@ -54,6 +57,7 @@ bool eliminate_common_subexpressions(ShaderObject&);
 bool simplify_branches(ShaderObject&);
 bool demote_to_uniform(ShaderObject&);
 bool hoist_loop_invariants(ShaderObject&);
+bool fuse_multiply_adds(ShaderObject&);
 bool coalesce_temporaries(ShaderObject&);
 // The inverse: each life of a coalesced temporary gets its own symbol again.
 bool split_temporaries(ShaderObject&);

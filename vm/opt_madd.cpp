@@ -1,0 +1,66 @@
+// Multiply-add fusion: `t = a * b; ...; r = t + c` (or `c + t`), with t a
+// temporary read only there, becomes `r = madd(a, b, c)` when nothing in
+// between writes a, b or c. The madd kernel rounds after the multiply and
+// after the add, so the result is the same to the bit; what is saved is a
+// pass over the grid and a temporary's planes.
+#include "code_edit.h"
+#include "optimize.h"
+
+namespace sheen {
+
+namespace {
+
+bool number_or_triple(const ShaderObject& obj, int sym) {
+    TypeDesc t = obj.symbols[size_t(sym)].type;
+    return t.arraylen == 0 && (t.is_float() || t.is_triple());
+}
+
+bool written_between(const ShaderObject& obj, size_t from, size_t to, int sym) {
+    for (size_t pc = from; pc < to; ++pc) {
+        const Instruction& ins = obj.code[pc];
+        for (size_t i = 0; i < ins.args.size(); ++i)
+            if (ins.writes(i) && ins.args[i] == sym) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+bool fuse_multiply_adds(ShaderObject& obj) {
+    std::vector<uint8_t> start = region_starts(obj);
+    SymbolUses uses = count_uses(obj);
+    CodeEdit edit(obj);
+    bool changed = false;
+    for (size_t pc = 0; pc < obj.code.size(); ++pc) {
+        const Instruction& mul = obj.code[pc];
+        if (mul.op != "mul" || mul.args.size() != 3 || mul.written != 1u || edit.removed(int(pc))) continue;
+        int t = mul.args[0], a = mul.args[1], b = mul.args[2];
+        const Symbol& st = obj.symbols[size_t(t)];
+        if (st.kind != SymbolKind::Temp || uses.reads[size_t(t)] != 1 || uses.writes[size_t(t)] != 1) continue;
+        if (!number_or_triple(obj, t) || !number_or_triple(obj, a) || !number_or_triple(obj, b)) continue;
+        for (size_t k = pc + 1; k < obj.code.size() && !start[k]; ++k) {
+            Instruction& add = obj.code[k];
+            bool reads_t = false;
+            for (int x : add.args) reads_t = reads_t || x == t;
+            if (!reads_t) continue;
+            if (add.op != "add" || add.args.size() != 3 || add.written != 1u || add.args[1] == add.args[2]) break;
+            int r = add.args[0], c = add.args[1] == t ? add.args[2] : add.args[1];
+            if (r == t || !number_or_triple(obj, r) || !number_or_triple(obj, c)) break;
+            // The result must be a triple if any operand is (the kernel's shapes).
+            if (obj.symbols[size_t(r)].type.is_float() &&
+                (!obj.symbols[size_t(a)].type.is_float() || !obj.symbols[size_t(b)].type.is_float() ||
+                 !obj.symbols[size_t(c)].type.is_float()))
+                break;
+            if (written_between(obj, pc + 1, k, a) || written_between(obj, pc + 1, k, b)) break;
+            add.op = "madd";
+            add.args = {r, a, b, c};
+            edit.remove(int(pc));
+            changed = true;
+            break;
+        }
+    }
+    edit.apply(obj);
+    return changed;
+}
+
+}  // namespace sheen
