@@ -154,8 +154,8 @@ bool constant_is(const Symbol& s, float v) {
 }
 
 // x*1, 1*x, x/1, x+0, 0+x, x-0 become x; x*0 and 0*x become 0. See
-// docs/optimizer.md for the two cases where this differs from IEEE
-// arithmetic (x*0 with x infinite or NaN, and -0 + 0).
+// docs/optimizer.md for where this differs from IEEE arithmetic: x*0 is +0
+// also for a negative, infinite or NaN x, and -0 + 0 stays -0.
 bool simplify(ShaderObject& obj, int pc) {
     Instruction& ins = obj.code[size_t(pc)];
     if (ins.args.size() != 3 || ins.written != 1u) return false;

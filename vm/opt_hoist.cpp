@@ -1,6 +1,7 @@
 // Loop-invariant hoisting: a pure instruction in a loop whose inputs the
 // loop never writes, and whose result is written nowhere else and read only
-// inside the loop, moves before the loop. It then runs once instead of once
+// inside the loop after it, moves before the loop, unless it sits under a
+// condition there. It then runs once instead of once
 // per iteration, and, when its inputs are uniform, once per grid (uniform
 // demotion sees it outside the loop's varying control).
 #include "code_edit.h"
@@ -11,13 +12,25 @@ namespace sheen {
 namespace {
 
 // Whether the instruction at pc is reached from the loop at `loop` through
-// nothing but if, loop and functioncall blocks: lighting and gather bodies
-// rerun with new L and Cl, which are not written by instructions.
+// nothing but loops: then every point that reaches a read after it in an
+// iteration has run it in that iteration. (Under an if, or in a function a
+// point can return from, it may not have; lighting and gather bodies rerun
+// with new L and Cl, which no instruction writes.)
 bool plain_nesting(const ShaderObject& obj, int loop, int pc) {
     for (int k = loop + 1; k < pc; ++k) {
         const Instruction& ins = obj.code[size_t(k)];
-        int end = construct_end(ins);
-        if (end > pc && ins.op != "if" && ins.op != "loop" && ins.op != "functioncall") return false;
+        if (construct_end(ins) > pc && ins.op != "loop") return false;
+    }
+    return true;
+}
+
+// Whether every read of sym in [begin, end) comes after pc, in the same
+// iteration: a read before it would see the previous iteration's value.
+bool read_only_after(const ShaderObject& obj, int begin, int end, int pc, int sym) {
+    for (int k = begin; k <= pc && k < end; ++k) {
+        const Instruction& ins = obj.code[size_t(k)];
+        for (size_t i = 0; i < ins.args.size(); ++i)
+            if (ins.args[i] == sym && reads_operand(ins, i)) return false;
     }
     return true;
 }
@@ -44,7 +57,7 @@ bool hoist_from(ShaderObject& obj, int loop, const SymbolUses& uses, CodeEdit& e
         if (uses.reads[size_t(dst)] != reads_inside[size_t(dst)]) continue;
         bool invariant = true;
         for (size_t i = 1; i < ins.args.size(); ++i) invariant = invariant && writes_inside[size_t(ins.args[i])] == 0;
-        if (!invariant || !plain_nesting(obj, loop, pc)) continue;
+        if (!invariant || !plain_nesting(obj, loop, pc) || !read_only_after(obj, loop, end, pc, dst)) continue;
         edit.insert_before(loop, ins);
         edit.remove(pc);
         // Its result is now written outside: later candidates may read it.

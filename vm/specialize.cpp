@@ -81,6 +81,7 @@ void ShaderInstance::specialize(FrameQueries frame, const OptimizeOptions& optio
         }
     }
     append_frame_key(key, original, frame);
+    key += "passes:" + options.signature();
     auto make = [&] {
         ShaderObject obj = original;
         for (auto& [symbol, value] : folded) {
