@@ -2,7 +2,8 @@
 // temporary read only there, becomes `r = madd(a, b, c)` when nothing in
 // between writes a, b or c. The madd kernel rounds after the multiply and
 // after the add, so the result is the same to the bit; what is saved is a
-// pass over the grid and a temporary's planes.
+// pass over the grid and a temporary's planes. split_multiply_adds undoes
+// it, so that specialization sees the multiplies it can fold.
 #include "code_edit.h"
 #include "optimize.h"
 
@@ -59,6 +60,33 @@ bool fuse_multiply_adds(ShaderObject& obj) {
             break;
         }
     }
+    edit.apply(obj);
+    return changed;
+}
+
+bool split_multiply_adds(ShaderObject& obj) {
+    CodeEdit edit(obj);
+    for (size_t pc = 0; pc < obj.code.size(); ++pc) {
+        Instruction& ins = obj.code[pc];
+        if (ins.op != "madd" || ins.args.size() != 4) continue;
+        int r = ins.args[0], a = ins.args[1], b = ins.args[2], c = ins.args[3];
+        // The product's type: a triple if either factor is one.
+        const Symbol &sa = obj.symbols[size_t(a)], &sb = obj.symbols[size_t(b)];
+        Symbol t;
+        t.name = "$madd" + std::to_string(pc);
+        t.type = sa.type.is_triple() ? sa.type : sb.type;
+        t.kind = SymbolKind::Temp;
+        t.storage = sa.storage == Storage::Varying || sb.storage == Storage::Varying ? Storage::Varying : Storage::Uniform;
+        obj.symbols.push_back(std::move(t));
+        int product = int(obj.symbols.size()) - 1;
+        Instruction mul = obj.code[pc];
+        mul.op = "mul";
+        mul.args = {product, a, b};
+        obj.code[pc].op = "add";
+        obj.code[pc].args = {r, product, c};
+        edit.insert_before(int(pc), std::move(mul));
+    }
+    bool changed = !edit.empty();
     edit.apply(obj);
     return changed;
 }

@@ -64,6 +64,7 @@ std::string OptimizeOptions::signature() const {
 void optimize(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
     if (!o.any()) return;
     split_temporaries(obj);
+    split_multiply_adds(obj);
     // The passes feed each other (a fold makes a constant branch, a removed
     // branch makes a copy local, ...): run them until none changes anything.
     // Every pass only shrinks the code or moves it out of loops, so this ends;
@@ -81,8 +82,8 @@ void optimize(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
     }
     // Fusion and coalescing last: a madd hides a multiply from folding and
     // CSE, and coalesced temporaries are multiply written, which the other
-    // passes leave alone. Specialization starts by undoing both's effect on
-    // temporaries (split_temporaries; a madd folds as it is).
+    // passes leave alone. Every run starts by undoing both (above), so that
+    // specialization optimizes slc's -O2 output as well as its -O0 output.
     if (o.madd) fuse_multiply_adds(obj);
     if (o.coalesce) coalesce_temporaries(obj);
     compute_needs(obj);

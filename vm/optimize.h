@@ -58,6 +58,8 @@ bool simplify_branches(ShaderObject&);
 bool demote_to_uniform(ShaderObject&);
 bool hoist_loop_invariants(ShaderObject&);
 bool fuse_multiply_adds(ShaderObject&);
+// The inverse: each madd becomes its multiply and its add again.
+bool split_multiply_adds(ShaderObject&);
 bool coalesce_temporaries(ShaderObject&);
 // The inverse: each life of a coalesced temporary gets its own symbol again.
 bool split_temporaries(ShaderObject&);
