@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <unordered_map>
 
 namespace sheen {
 
@@ -64,22 +63,52 @@ namespace {
 constexpr uint32_t kUnknownOp = 1u << 31;
 
 // Every op's builtin flags (the union over its signatures) in one table:
-// the operators that are not builtins have none, and are all pure.
-uint32_t op_flags(const std::string& op) {
-    static const std::unordered_map<std::string, uint32_t> table = [] {
-        std::unordered_map<std::string, uint32_t> t;
+// the operators that are not builtins have none, and are all pure. The
+// passes ask for every instruction many times, so the table is open
+// addressing on a cheap hash rather than a std::unordered_map.
+class OpFlagTable {
+public:
+    OpFlagTable() {
         for (const char* o : {"assign", "add", "sub", "mul", "div", "neg", "not", "dot", "cross", "lt", "le", "gt",
                               "ge", "eq", "neq", "and", "or", "aref", "aassign", "construct", "madd"})
-            t[o] = 0;
+            insert(o, 0);
         for (const Builtin& b : BuiltinRegistry::standard().all()) {
             uint32_t flags = 0;
             for (const BuiltinSignature& s : b.signatures) flags |= s.flags;
-            t[b.name] = flags;
+            insert(b.name, flags);
         }
-        return t;
-    }();
-    auto it = table.find(op);
-    return it == table.end() ? kUnknownOp : it->second;
+    }
+    uint32_t find(const std::string& op) const {
+        for (size_t h = hash(op);; h = (h + 1) % kSlots) {
+            const Slot& s = slots_[h];
+            if (s.name.empty()) return kUnknownOp;
+            if (s.name == op) return s.flags;
+        }
+    }
+
+private:
+    static constexpr size_t kSlots = 1024;  // far more than the builtins: short probes
+    struct Slot {
+        std::string name;
+        uint32_t flags = 0;
+    };
+    std::vector<Slot> slots_ = std::vector<Slot>(kSlots);
+
+    static size_t hash(const std::string& s) {
+        uint32_t h = 2166136261u;  // FNV-1a
+        for (unsigned char c : s) h = (h ^ c) * 16777619u;
+        return h % kSlots;
+    }
+    void insert(const std::string& name, uint32_t flags) {
+        size_t h = hash(name);
+        while (!slots_[h].name.empty() && slots_[h].name != name) h = (h + 1) % kSlots;
+        slots_[h] = {name, flags};
+    }
+};
+
+uint32_t op_flags(const std::string& op) {
+    static const OpFlagTable table;
+    return table.find(op);
 }
 
 }  // namespace

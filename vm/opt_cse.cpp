@@ -5,28 +5,31 @@
 #include "code_edit.h"
 #include "optimize.h"
 
-#include <map>
+#include <algorithm>
 
 namespace sheen {
 
 namespace {
 
-struct Key {
-    std::string op;
-    std::vector<int> inputs;
-    TypeDesc result;
-    bool operator<(const Key& o) const {
-        if (op != o.op) return op < o.op;
-        if (inputs != o.inputs) return inputs < o.inputs;
-        return std::pair(result.base, result.arraylen) < std::pair(o.result.base, o.result.arraylen);
-    }
+// A result available in the current region: the instruction that computed
+// it (unchanged since: the pass only rewrites the instruction it is at).
+struct Available {
+    size_t pc;
+    int symbol;  // holds the result
 };
+
+bool same_computation(const ShaderObject& obj, const Instruction& a, const Instruction& b) {
+    return a.op == b.op && a.args.size() == b.args.size() && std::equal(a.args.begin() + 1, a.args.end(), b.args.begin() + 1) &&
+           obj.symbols[size_t(a.args[0])].type == obj.symbols[size_t(b.args[0])].type;
+}
+
+bool reads(const Instruction& ins, int sym) { return std::find(ins.args.begin() + 1, ins.args.end(), sym) != ins.args.end(); }
 
 }  // namespace
 
 bool eliminate_common_subexpressions(ShaderObject& obj) {
     std::vector<uint8_t> start = region_starts(obj);
-    std::map<Key, int> available;  // -> the symbol holding the result
+    std::vector<Available> available;  // few per region: a plain list
     bool changed = false;
     for (size_t pc = 0; pc < obj.code.size(); ++pc) {
         if (start[pc]) available.clear();
@@ -34,34 +37,26 @@ bool eliminate_common_subexpressions(ShaderObject& obj) {
         OpTraits traits = op_traits(obj, ins);
         bool candidate = traits.repeatable && traits.whole_write && ins.op != "assign" &&
                          obj.symbols[size_t(ins.args[0])].type.arraylen == 0;
-        Key key;
         if (candidate) {
-            key = Key{ins.op, {ins.args.begin() + 1, ins.args.end()}, obj.symbols[size_t(ins.args[0])].type};
-            auto it = available.find(key);
-            if (it != available.end() && it->second != ins.args[0] &&
-                !(obj.symbols[size_t(it->second)].storage == Storage::Varying &&
+            auto it = std::find_if(available.begin(), available.end(),
+                                   [&](const Available& a) { return same_computation(obj, obj.code[a.pc], ins); });
+            if (it != available.end() && it->symbol != ins.args[0] &&
+                !(obj.symbols[size_t(it->symbol)].storage == Storage::Varying &&
                   obj.symbols[size_t(ins.args[0])].storage == Storage::Uniform)) {
                 ins.op = "assign";
-                ins.args = {ins.args[0], it->second};
+                ins.args = {ins.args[0], it->symbol};
                 ins.written = 1u;
                 changed = true;
+                candidate = false;
             }
         }
         // What this instruction writes invalidates the entries that read it or hold it.
         for (size_t i = 0; i < ins.args.size(); ++i) {
             if (!ins.writes(i)) continue;
             int w = ins.args[i];
-            for (auto it = available.begin(); it != available.end();) {
-                bool stale = it->second == w;
-                for (int in : it->first.inputs) stale = stale || in == w;
-                it = stale ? available.erase(it) : std::next(it);
-            }
+            std::erase_if(available, [&](const Available& a) { return a.symbol == w || reads(obj.code[a.pc], w); });
         }
-        if (candidate && ins.op != "assign") {
-            bool self_input = false;
-            for (int in : key.inputs) self_input = self_input || in == ins.args[0];
-            if (!self_input) available.emplace(std::move(key), ins.args[0]);
-        }
+        if (candidate && !reads(ins, ins.args[0])) available.push_back({pc, ins.args[0]});
     }
     return changed;
 }

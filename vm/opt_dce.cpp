@@ -22,20 +22,25 @@ bool unread_results(const ShaderObject& obj, const Instruction& ins, const Symbo
     return any;
 }
 
+// Backwards, so that a chain of dead instructions goes in one sweep: when an
+// instruction goes, its inputs lose a read, and their defs come earlier.
+// Sweeps repeat for loops, where a def can come after its read.
 bool remove_unread(ShaderObject& obj) {
+    SymbolUses uses = count_uses(obj);
+    CodeEdit edit(obj);
     bool changed = false;
     for (bool again = true; again;) {
         again = false;
-        SymbolUses uses = count_uses(obj);
-        CodeEdit edit(obj);
-        for (size_t pc = 0; pc < obj.code.size(); ++pc) {
+        for (size_t pc = obj.code.size(); pc-- > 0;) {
             const Instruction& ins = obj.code[pc];
-            if (!op_traits(obj, ins).removable || !unread_results(obj, ins, uses)) continue;
+            if (edit.removed(int(pc)) || !op_traits(obj, ins).removable || !unread_results(obj, ins, uses)) continue;
             edit.remove(int(pc));
+            for (size_t i = 0; i < ins.args.size(); ++i)
+                if (reads_operand(ins, i)) --uses.reads[size_t(ins.args[i])];
             again = changed = true;
         }
-        edit.apply(obj);
     }
+    edit.apply(obj);
     return changed;
 }
 
