@@ -186,6 +186,10 @@ bool Execution::run(const Grid& grid) {
     if (grid.npoints() != npoints_ || symbols_.empty()) {
         npoints_ = grid.npoints();
         allocate();
+    } else if (errors_ > 0) {
+        // A kernel that failed may have left points of a symbol unwritten that
+        // runs do not reset (ShaderMaster::cleared_each_run): start clean.
+        std::fill(floats_.begin(), floats_.end(), 0.f);
     }
     shape_ = grid.shape();
     grid_globals_.clear();
