@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
     std::string math = "precise";
     uint64_t budget = sheen::ShadingOptions{}.instruction_budget;
     app.add_option("shader", shader, "compiled shader (.slo)")->required();
-    app.add_option("-g", size, "grid size NU NV (default 1 1)")->expected(2);
+    app.add_option("-g", size, "grid size NU NV (default 1 1)")->expected(2)->allow_extra_args(false);
     app.add_option("--print", prints, "print a variable: one line per point, a uniform value once");
     app.add_option("-o", images, "write a variable as an image: -o NAME FILE")->expected(2)->take_all();
     app.add_flag("--stats", stats, "report time and instruction counts");

@@ -1,0 +1,1 @@
+surface g() { Ci = color(u, v, 0); }
