@@ -1,9 +1,12 @@
 // Fuzzes the front end: the input is compiled as the shader "fuzz.sl"
-// (preprocess, lex, parse, check, lower). Errors in the input are fine; an
-// exception escaping the compiler, a crash or a sanitizer report is a bug.
-// A shader that compiles must also survive the object-file round trip.
+// (preprocess, lex, parse, check, lower, optimize at -O2). Errors in the
+// input are fine; an exception escaping the compiler, a crash or a
+// sanitizer report is a bug. A shader that compiles must also survive the
+// object-file round trip, and specialization with its default values
+// (which optimizes again, with the parameters folded).
 #include "compile.h"
 #include "roundtrip.h"
+#include "shader.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -21,6 +24,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // Default options: no -I, so an #include resolves only against Sheen's own
     // include directory and a missing file must be an ordinary error.
     std::optional<ShaderObject> obj = compile_text("fuzz.sl", text, CompileOptions{}, diags);
-    if (obj) fuzz::check_round_trip(*obj, "the compiled shader");
+    if (!obj) return 0;
+    fuzz::check_round_trip(*obj, "the compiled shader");
+    ShaderInstance instance(std::make_shared<const ShaderMaster>(*obj));
+    instance.specialize();
     return 0;
 }

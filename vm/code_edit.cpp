@@ -122,7 +122,7 @@ OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
     uint32_t flags = op_flags(ins.op);
     if (flags & kUnknownOp) return t;  // unknown to the registry: leave it alone
     bool has_string = false;
-    for (int a : ins.args) has_string = has_string || obj.symbols[size_t(a)].type.is_string();
+    for (int a : ins.args) has_string = has_string || obj.symbols[size_t(a)].type.base == BaseType::String;
     constexpr uint32_t kScene = kNotConstant | kQueriesHost | kCallsLights | kUsesTextures | kTracesRays |
                                 kSideEffects | kNeedsDerivatives | kAlwaysVarying;
     t.removable = !(flags & kSideEffects);

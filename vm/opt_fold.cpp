@@ -72,7 +72,7 @@ bool evaluate(const ShaderObject& obj, const Instruction& ins, FrameQueries fram
         a.type = s.type;
         a.comps = s.type.components();
         a.elements = std::max(1, s.type.arraylen);
-        if (s.type.is_string()) {
+        if (s.type.base == BaseType::String) {  // string arrays too
             strings[i].assign(size_t(a.elements), intern(""));
             for (size_t e = 0; e < s.value.strings.size() && e < strings[i].size(); ++e)
                 strings[i][e] = intern(s.value.strings[e]);
