@@ -3,6 +3,7 @@
 #include "code_edit.h"
 #include "registry.h"
 
+#include <cstdint>
 #include <set>
 #include <string>
 #include <vector>
@@ -30,28 +31,63 @@ bool takes_derivatives(const std::string& op) {
            op == "filterstep" || op == "filterwidth" || op == "texture" || op == "environment" || op == "shadow";
 }
 
+// Which globals flow into each symbol (through any chain of instructions,
+// iterated to a fixed point for loops), as one bit set per symbol. Computed
+// only when some instruction takes a derivative, the one thing that asks.
+class GlobalFlow {
+public:
+    explicit GlobalFlow(const ShaderObject& obj) : obj_(obj) {}
+
+    // The global symbols whose values reach `sym`.
+    std::vector<int> into(int sym) {
+        if (!computed_) compute();
+        std::vector<int> out;
+        for (size_t g = 0; g < globals_.size(); ++g)
+            if (bits_[size_t(sym) * words_ + g / 64] >> (g % 64) & 1u) out.push_back(globals_[g]);
+        return out;
+    }
+
+private:
+    const ShaderObject& obj_;
+    bool computed_ = false;
+    std::vector<int> globals_;  // bit g stands for symbol globals_[g]
+    size_t words_ = 0;
+    std::vector<uint64_t> bits_;  // words_ per symbol
+
+    void compute() {
+        computed_ = true;
+        for (size_t i = 0; i < obj_.symbols.size(); ++i)
+            if (obj_.symbols[i].kind == SymbolKind::Global) globals_.push_back(int(i));
+        words_ = (globals_.size() + 63) / 64;
+        bits_.assign(obj_.symbols.size() * words_, 0);
+        for (size_t g = 0; g < globals_.size(); ++g) bits_[size_t(globals_[g]) * words_ + g / 64] |= uint64_t(1) << (g % 64);
+        for (bool changed = true; changed;) {
+            changed = false;
+            for (const Instruction& ins : obj_.code)
+                for (size_t w = 0; w < ins.args.size(); ++w) {
+                    if (!ins.writes(w)) continue;
+                    uint64_t* to = &bits_[size_t(ins.args[w]) * words_];
+                    for (size_t r = 0; r < ins.args.size(); ++r) {
+                        if (ins.writes(r) && r != w) continue;
+                        const uint64_t* from = &bits_[size_t(ins.args[r]) * words_];
+                        for (size_t k = 0; k < words_; ++k) {
+                            uint64_t merged = to[k] | from[k];
+                            changed |= merged != to[k];
+                            to[k] = merged;
+                        }
+                    }
+                }
+        }
+    }
+};
+
 }  // namespace
 
 void compute_needs(ShaderObject& obj) {
     obj.calls_lights = obj.traces_rays = false;
     const auto& reg = BuiltinRegistry::standard();
     std::set<std::string> read, written, derivs, categories, textures;
-    // Which globals flow into each symbol, iterated to a fixed point (loops).
-    std::vector<std::set<int>> deps(obj.symbols.size());
-    for (size_t i = 0; i < obj.symbols.size(); ++i)
-        if (obj.symbols[i].kind == SymbolKind::Global) deps[i].insert(int(i));
-    for (bool changed = true; changed;) {
-        changed = false;
-        for (const Instruction& ins : obj.code)
-            for (size_t w = 0; w < ins.args.size(); ++w) {
-                if (!ins.writes(w)) continue;
-                for (size_t r = 0; r < ins.args.size(); ++r) {
-                    if (ins.writes(r) && r != w) continue;
-                    for (int g : deps[ins.args[r]]) changed |= deps[ins.args[w]].insert(g).second;
-                }
-            }
-    }
-    auto global_name = [&](int sym) { return obj.symbols[sym].name; };
+    GlobalFlow flow(obj);
     for (const Instruction& ins : obj.code) {
         bool whole = op_traits(obj, ins).whole_write;
         for (size_t i = 0; i < ins.args.size(); ++i) {
@@ -84,7 +120,7 @@ void compute_needs(ShaderObject& obj) {
         if (takes_derivatives(ins.op)) {
             for (size_t i = 0; i < ins.args.size(); ++i)
                 if (!ins.writes(i) && !obj.symbols[ins.args[i]].type.is_string())
-                    for (int g : deps[ins.args[i]]) derivs.insert(global_name(g));
+                    for (int g : flow.into(ins.args[i])) derivs.insert(obj.symbols[size_t(g)].name);
         }
         if (ins.op == "illuminance") {
             obj.calls_lights = true;

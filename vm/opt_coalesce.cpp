@@ -44,6 +44,13 @@ bool starts_life(const ShaderObject& obj, const Instruction& ins) {
 }  // namespace
 
 bool split_temporaries(ShaderObject& obj) {
+    // Only a temporary written whole more than once can have several lives.
+    std::vector<int> writes(obj.symbols.size(), 0);
+    bool any = false;
+    for (const Instruction& ins : obj.code)
+        if (!ins.args.empty() && ins.writes(0) && obj.symbols[size_t(ins.args[0])].kind == SymbolKind::Temp)
+            any |= ++writes[size_t(ins.args[0])] > 1;
+    if (!any) return false;
     std::vector<int> region = region_numbers(obj);
     struct Occurrence {
         int pc;
@@ -55,7 +62,7 @@ bool split_temporaries(ShaderObject& obj) {
         const Instruction& ins = obj.code[size_t(pc)];
         bool starts = starts_life(obj, ins);
         for (size_t i = 0; i < ins.args.size(); ++i)
-            occurrences[size_t(ins.args[i])].push_back({pc, i, starts && i == 0});
+            if (writes[size_t(ins.args[i])] > 1) occurrences[size_t(ins.args[i])].push_back({pc, i, starts && i == 0});
     }
     bool changed = false;
     for (size_t sym = 0; sym < occurrences.size(); ++sym) {
