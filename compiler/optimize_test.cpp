@@ -211,6 +211,13 @@ Outputs run(const ShaderObject& obj, std::vector<std::string> names = {}, int nu
     return r;
 }
 
+// A copy of the code through the whole -O2 pipeline.
+ShaderObject at_O2(const ShaderObject& obj) {
+    ShaderObject o2 = obj;
+    optimize(o2, OptimizeOptions::level(2));
+    return o2;
+}
+
 // Constant folding leaves `assign t k` for copy propagation to forward: the
 // two together, to a fixed point, are what folds a chain of operations.
 void fold_and_forward(ShaderObject& obj, bool constants = true, bool algebra = true) {
@@ -429,9 +436,7 @@ surface t() {
     EXPECT_EQ(reads_after, 2) << listing(after);
     EXPECT_TRUE(same_outputs(before, after));
     // The whole pipeline keeps the -O0 results too.
-    ShaderObject o2 = before;
-    optimize(o2, OptimizeOptions::level(2));
-    EXPECT_TRUE(same_outputs(before, o2));
+    EXPECT_TRUE(same_outputs(before, at_O2(before)));
 }
 
 // ---- dce ------------------------------------------------------------------------
@@ -458,8 +463,7 @@ TEST(OptimizeDce, PrintfStays) {
     Outputs r = run(after);
     EXPECT_NE(r.printed.find("hi"), std::string::npos);
     EXPECT_TRUE(same_outputs(before, after));
-    ShaderObject o2 = before;
-    optimize(o2, OptimizeOptions::level(2));
+    ShaderObject o2 = at_O2(before);
     EXPECT_EQ(count_op(o2, "printf"), 2) << listing(o2);
     EXPECT_TRUE(same_outputs(before, o2));
 }
@@ -531,8 +535,7 @@ surface t() {
     eliminate_common_subexpressions(after);
     EXPECT_EQ(count_op(after, "noise"), 2) << listing(after);
     EXPECT_TRUE(same_outputs(before, after));
-    ShaderObject o2 = before;
-    optimize(o2, OptimizeOptions::level(2));
+    ShaderObject o2 = at_O2(before);
     EXPECT_EQ(count_op(o2, "noise"), 2) << listing(o2);
     EXPECT_TRUE(same_outputs(before, o2));
 }
@@ -543,8 +546,7 @@ TEST(OptimizeCse, RandomIsNeverMerged) {
     ShaderObject after = before;
     EXPECT_FALSE(eliminate_common_subexpressions(after));
     EXPECT_EQ(count_op(after, "random"), 2);
-    ShaderObject o2 = before;
-    optimize(o2, OptimizeOptions::level(2));
+    ShaderObject o2 = at_O2(before);
     EXPECT_EQ(count_op(o2, "random"), 2) << listing(o2);
     EXPECT_TRUE(same_outputs(before, o2));
 }
@@ -646,9 +648,7 @@ TEST(OptimizeBranches, BreakInConstantIfStillLeavesTheLoop) {
     EXPECT_EQ(count_op(after, "if"), count_op(before, "if") - 2) << listing(after);
     EXPECT_EQ(count_op(after, "break"), 2);
     EXPECT_TRUE(same_outputs(before, after));
-    ShaderObject o2 = before;
-    optimize(o2, OptimizeOptions::level(2));
-    EXPECT_TRUE(same_outputs(before, o2));
+    EXPECT_TRUE(same_outputs(before, at_O2(before)));
 }
 
 // ---- uniform-demotion -----------------------------------------------------------
@@ -744,9 +744,7 @@ TEST(OptimizeHoist, NothingReadingTheCounterMoves) {
             EXPECT_FALSE(ins.args[k] == i && reads_operand(ins, k)) << "pc " << pc << " reads i\n" << listing(after);
     }
     EXPECT_TRUE(same_outputs(before, after));
-    ShaderObject o2 = before;
-    optimize(o2, OptimizeOptions::level(2));
-    EXPECT_TRUE(same_outputs(before, o2));
+    EXPECT_TRUE(same_outputs(before, at_O2(before)));
 }
 
 // The hoisted instruction writes a local that the loop reads at points (or
@@ -768,8 +766,7 @@ TEST(OptimizeHoist, LocalReadBeforeItsWriteInTheLoop) {
     ShaderObject after = before;
     // The first iteration reads w before the write: hoisting would show it Kd * 3, not 0.
     hoist_loop_invariants(after);  // may move Kd * 3 into a temporary: not the write of w
-    ShaderObject o2 = before;
-    optimize(o2, OptimizeOptions::level(2));
+    ShaderObject o2 = at_O2(before);
     EXPECT_TRUE(bit_identical(run(before), run(after)));
     EXPECT_TRUE(bit_identical(run(before), run(o2)));
 }
@@ -788,8 +785,7 @@ TEST(OptimizeHoist, LocalWrittenUnderVaryingIfInTheLoop) {
     ShaderObject after = before;
     // The write is under a varying if: hoisting would write w at the points that skip it.
     hoist_loop_invariants(after);  // may move Kd * 3 into a temporary: not the write of w
-    ShaderObject o2 = before;
-    optimize(o2, OptimizeOptions::level(2));
+    ShaderObject o2 = at_O2(before);
     EXPECT_TRUE(bit_identical(run(before), run(after)));
     EXPECT_TRUE(bit_identical(run(before), run(o2)));
 }
@@ -867,8 +863,7 @@ TEST(OptimizePipeline, StdlibShadersKeepTheirResults) {
         SCOPED_TRACE(file.filename().string());
         ShaderObject o0;
         ASSERT_TRUE(compile_path(file, o0, 0));
-        ShaderObject o2 = o0;
-        optimize(o2, OptimizeOptions::level(2));
+        ShaderObject o2 = at_O2(o0);
         std::vector<std::string> names = output_names(o0);
         ASSERT_FALSE(names.empty());
         Outputs r0 = run(o0, names, 6, 5), r2 = run(o2, names, 6, 5);

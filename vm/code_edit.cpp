@@ -185,6 +185,14 @@ SymbolUses count_uses(const ShaderObject& obj) {
     return u;
 }
 
+int next_use_in_region(const ShaderObject& obj, const std::vector<uint8_t>& region_start, size_t from, int sym) {
+    for (size_t k = from + 1; k < obj.code.size() && !region_start[k]; ++k) {
+        const auto& args = obj.code[k].args;
+        if (std::find(args.begin(), args.end(), sym) != args.end()) return int(k);
+    }
+    return -1;
+}
+
 int constant_symbol(ShaderObject& obj, TypeDesc type, const ConstValue& value) {
     for (size_t i = 0; i < obj.symbols.size(); ++i) {
         const Symbol& s = obj.symbols[i];

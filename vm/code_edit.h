@@ -73,6 +73,10 @@ SymbolUses count_uses(const ShaderObject&);
 // Whether instruction operand i is read (not written, or written in part).
 bool reads_operand(const Instruction&, size_t i);
 
+// The first instruction after `from` in the same straight-line region (by
+// region_starts) that names `sym` as an operand, or -1.
+int next_use_in_region(const ShaderObject&, const std::vector<uint8_t>& region_start, size_t from, int sym);
+
 // A constant symbol holding `value` of `type`, reusing an equal one.
 int constant_symbol(ShaderObject&, TypeDesc type, const ConstValue& value);
 

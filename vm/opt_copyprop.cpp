@@ -93,27 +93,20 @@ bool write_through(ShaderObject& obj) {
         const Symbol& st = obj.symbols[size_t(t)];
         if (st.kind != SymbolKind::Temp || !plain_value(st) || uses.reads[size_t(t)] != 1 || uses.writes[size_t(t)] != 1)
             continue;
-        // Find the copy out of t in the same region.
-        for (size_t k = pc + 1; k < obj.code.size() && !start[k]; ++k) {
-            Instruction& use = obj.code[k];
-            bool reads_t = false;
-            for (size_t i = 0; i < use.args.size(); ++i) reads_t = reads_t || use.args[i] == t;
-            if (!reads_t) continue;
-            if (!is_copy(obj, use) || use.args[1] != t) break;
-            int x = use.args[0];
-            const Symbol& sx = obj.symbols[size_t(x)];
-            if (sx.storage == Storage::Uniform && st.storage == Storage::Varying) break;
-            // Nothing from the def to the copy may touch x, and the def must
-            // not read x (kernels do not expect their result to alias an input).
-            bool touched = false;
-            for (size_t j = pc; j < k && !touched; ++j)
-                for (int a : obj.code[j].args) touched = touched || a == x;
-            if (touched) break;
-            obj.code[pc].args[0] = x;
-            edit.remove(int(k));
-            changed = true;
-            break;
-        }
+        // The copy out of t must be its next use, in the same region.
+        int k = next_use_in_region(obj, start, pc, t);
+        if (k < 0 || !is_copy(obj, obj.code[size_t(k)]) || obj.code[size_t(k)].args[1] != t) continue;
+        int x = obj.code[size_t(k)].args[0];
+        if (obj.symbols[size_t(x)].storage == Storage::Uniform && st.storage == Storage::Varying) continue;
+        // Nothing from the def to the copy may touch x, and the def must
+        // not read x (kernels do not expect their result to alias an input).
+        bool touched = false;
+        for (size_t j = pc; j < size_t(k) && !touched; ++j)
+            for (int a : obj.code[j].args) touched = touched || a == x;
+        if (touched) continue;
+        obj.code[pc].args[0] = x;
+        edit.remove(k);
+        changed = true;
     }
     edit.apply(obj);
     return changed;

@@ -39,26 +39,23 @@ bool fuse_multiply_adds(ShaderObject& obj) {
         const Symbol& st = obj.symbols[size_t(t)];
         if (st.kind != SymbolKind::Temp || uses.reads[size_t(t)] != 1 || uses.writes[size_t(t)] != 1) continue;
         if (!number_or_triple(obj, t) || !number_or_triple(obj, a) || !number_or_triple(obj, b)) continue;
-        for (size_t k = pc + 1; k < obj.code.size() && !start[k]; ++k) {
-            Instruction& add = obj.code[k];
-            bool reads_t = false;
-            for (int x : add.args) reads_t = reads_t || x == t;
-            if (!reads_t) continue;
-            if (add.op != "add" || add.args.size() != 3 || add.written != 1u || add.args[1] == add.args[2]) break;
-            int r = add.args[0], c = add.args[1] == t ? add.args[2] : add.args[1];
-            if (r == t || !number_or_triple(obj, r) || !number_or_triple(obj, c)) break;
-            // The result must be a triple if any operand is (the kernel's shapes).
-            if (obj.symbols[size_t(r)].type.is_float() &&
-                (!obj.symbols[size_t(a)].type.is_float() || !obj.symbols[size_t(b)].type.is_float() ||
-                 !obj.symbols[size_t(c)].type.is_float()))
-                break;
-            if (written_between(obj, pc + 1, k, a) || written_between(obj, pc + 1, k, b)) break;
-            add.op = "madd";
-            add.args = {r, a, b, c};
-            edit.remove(int(pc));
-            changed = true;
-            break;
-        }
+        // The add must be t's next use, in the same region.
+        int k = next_use_in_region(obj, start, pc, t);
+        if (k < 0) continue;
+        Instruction& add = obj.code[size_t(k)];
+        if (add.op != "add" || add.args.size() != 3 || add.written != 1u || add.args[1] == add.args[2]) continue;
+        int r = add.args[0], c = add.args[1] == t ? add.args[2] : add.args[1];
+        if (r == t || !number_or_triple(obj, r) || !number_or_triple(obj, c)) continue;
+        // The result must be a triple if any operand is (the kernel's shapes).
+        if (obj.symbols[size_t(r)].type.is_float() &&
+            (!obj.symbols[size_t(a)].type.is_float() || !obj.symbols[size_t(b)].type.is_float() ||
+             !obj.symbols[size_t(c)].type.is_float()))
+            continue;
+        if (written_between(obj, pc + 1, size_t(k), a) || written_between(obj, pc + 1, size_t(k), b)) continue;
+        add.op = "madd";
+        add.args = {r, a, b, c};
+        edit.remove(int(pc));
+        changed = true;
     }
     edit.apply(obj);
     return changed;
