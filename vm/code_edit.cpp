@@ -135,8 +135,6 @@ OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
     return t;
 }
 
-CodeEdit::CodeEdit(const ShaderObject& obj) : removed_(obj.code.size(), 0), inserted_(obj.code.size() + 1) {}
-
 void CodeEdit::remove_range(int begin, int end) {
     for (int pc = begin; pc < end; ++pc) remove(pc);
 }
@@ -145,30 +143,34 @@ void CodeEdit::apply(ShaderObject& obj) {
     if (!dirty_) return;
     dirty_ = false;
     size_t n = obj.code.size();
+    // Insertions before the same instruction keep the order they were given in.
+    std::stable_sort(inserted_.begin(), inserted_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<int> where(n + 1, 0);  // the new index of old instruction pc's first emitted instruction
     std::vector<Instruction> code;
-    std::vector<int> moved;  // per new instruction: its old index, -1 for insertions
+    std::vector<uint8_t> moved;  // per new instruction: 1 if it came from the old code
+    code.reserve(n + inserted_.size());
+    auto next = inserted_.begin();
     for (size_t pc = 0; pc <= n; ++pc) {
         where[pc] = int(code.size());
-        for (Instruction& ins : inserted_[pc]) {
-            code.push_back(std::move(ins));
-            moved.push_back(-1);
+        for (; next != inserted_.end() && next->first == int(pc); ++next) {
+            code.push_back(std::move(next->second));
+            moved.push_back(0);
         }
         if (pc < n && !removed_[pc]) {
             code.push_back(std::move(obj.code[pc]));
-            moved.push_back(int(pc));
+            moved.push_back(1);
         }
     }
     auto remap = [&](int t) { return t < 0 ? t : where[size_t(std::min<int>(t, int(n)))]; };
     for (size_t i = 0; i < code.size(); ++i)
-        if (moved[i] >= 0)
+        if (moved[i])
             for (int& j : code[i].jump) j = remap(j);
     obj.main_begin = remap(obj.main_begin);
     for (Symbol& s : obj.symbols)
         if (s.has_init_code()) s.init_begin = remap(s.init_begin), s.init_end = remap(s.init_end);
     obj.code = std::move(code);
     removed_.assign(obj.code.size(), 0);
-    inserted_.assign(obj.code.size() + 1, {});
+    inserted_.clear();
 }
 
 bool reads_operand(const Instruction& ins, size_t i) { return !ins.writes(i) || partial_write(ins.op); }

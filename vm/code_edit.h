@@ -50,17 +50,17 @@ bool observable(const Symbol&);
 // instruction with insertions before it moves to the first insertion.
 class CodeEdit {
 public:
-    explicit CodeEdit(const ShaderObject& obj);
+    explicit CodeEdit(const ShaderObject& obj) : removed_(obj.code.size(), 0) {}
     void remove(int pc) { removed_[size_t(pc)] = 1, dirty_ = true; }
     void remove_range(int begin, int end);
     bool removed(int pc) const { return removed_[size_t(pc)] != 0; }
-    void insert_before(int pc, Instruction ins) { inserted_[size_t(pc)].push_back(std::move(ins)), dirty_ = true; }
+    void insert_before(int pc, Instruction ins) { inserted_.emplace_back(pc, std::move(ins)), dirty_ = true; }
     bool empty() const { return !dirty_; }
     void apply(ShaderObject& obj);
 
 private:
     std::vector<uint8_t> removed_;
-    std::vector<std::vector<Instruction>> inserted_;  // per pc, and one past the end
+    std::vector<std::pair<int, Instruction>> inserted_;  // (before which pc, what), in the order given
     bool dirty_ = false;
 };
 

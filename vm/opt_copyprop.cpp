@@ -55,7 +55,9 @@ std::vector<uint8_t> entries(const ShaderObject& obj) {
     return e;
 }
 
-bool forward_copies(ShaderObject& obj) {
+// With `fold`, each instruction is offered to it once its reads are forwarded.
+template <class Fold>
+bool forward_copies(ShaderObject& obj, Fold&& fold) {
     bool changed = false;
     std::vector<uint8_t> entry = entries(obj);
     CopyTable table;
@@ -73,6 +75,7 @@ bool forward_copies(ShaderObject& obj) {
             table.clear();
             continue;
         }
+        changed |= fold(int(pc));
         for (size_t i = 0; i < ins.args.size(); ++i)
             if (ins.writes(i)) table.written(ins.args[i]);
         if (is_copy(obj, ins)) table.copy(ins.args[0], ins.args[1]);
@@ -115,7 +118,15 @@ bool write_through(ShaderObject& obj) {
 }  // namespace
 
 bool propagate_copies(ShaderObject& obj) {
-    bool changed = forward_copies(obj);
+    bool changed = forward_copies(obj, [](int) { return false; });
+    changed |= write_through(obj);
+    return changed;
+}
+
+bool fold_and_propagate(ShaderObject& obj, bool constants, bool algebra, FrameQueries frame) {
+    CodeEdit edit(obj);
+    bool changed = forward_copies(obj, [&](int pc) { return fold_at(obj, pc, constants, algebra, frame, edit); });
+    edit.apply(obj);
     changed |= write_through(obj);
     return changed;
 }

@@ -196,13 +196,14 @@ bool simplify(ShaderObject& obj, int pc) {
 
 }  // namespace
 
+bool fold_at(ShaderObject& obj, int pc, bool constants, bool algebra, FrameQueries frame, CodeEdit& edit) {
+    return (constants && fold_instruction(obj, pc, frame, edit)) || (algebra && simplify(obj, pc));
+}
+
 bool fold_constants(ShaderObject& obj, bool constants, bool algebra, FrameQueries frame) {
     bool changed = false;
     CodeEdit edit(obj);
-    for (int pc = 0; pc < int(obj.code.size()); ++pc) {
-        if (constants && fold_instruction(obj, pc, frame, edit)) changed = true;
-        else if (algebra && simplify(obj, pc)) changed = true;
-    }
+    for (int pc = 0; pc < int(obj.code.size()); ++pc) changed |= fold_at(obj, pc, constants, algebra, frame, edit);
     edit.apply(obj);
     return changed;
 }

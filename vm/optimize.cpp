@@ -71,8 +71,10 @@ void optimize(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
     // the bound is a guard.
     for (int round = 0; round < 32; ++round) {
         bool changed = false;
-        if (o.const_fold || o.algebra) changed |= fold_constants(obj, o.const_fold, o.algebra, frame);
-        if (o.copy_prop) changed |= propagate_copies(obj);
+        bool folding = o.const_fold || o.algebra;
+        if (folding && o.copy_prop) changed |= fold_and_propagate(obj, o.const_fold, o.algebra, frame);
+        else if (folding) changed |= fold_constants(obj, o.const_fold, o.algebra, frame);
+        else if (o.copy_prop) changed |= propagate_copies(obj);
         if (o.branches) changed |= simplify_branches(obj);
         if (o.cse) changed |= eliminate_common_subexpressions(obj);
         if (o.dead_code) changed |= eliminate_dead_code(obj);

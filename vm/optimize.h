@@ -52,6 +52,13 @@ void optimize(ShaderObject&, const OptimizeOptions&, FrameQueries frame = {});
 // consistent, and symbols are only added (drop_unused_symbols compacts).
 bool fold_constants(ShaderObject&, bool constants, bool algebra, FrameQueries frame);
 bool propagate_copies(ShaderObject&);
+// Both in one sweep: each instruction's reads of copies and constants are
+// forwarded first, then it is folded, so that a chain of constant
+// operations folds at once (optimize() runs this when both passes are on).
+bool fold_and_propagate(ShaderObject&, bool constants, bool algebra, FrameQueries frame);
+// Folds the one instruction at pc (extra results' assignments go to `edit`).
+class CodeEdit;
+bool fold_at(ShaderObject&, int pc, bool constants, bool algebra, FrameQueries frame, CodeEdit& edit);
 bool eliminate_dead_code(ShaderObject&);
 bool eliminate_common_subexpressions(ShaderObject&);
 bool simplify_branches(ShaderObject&);
