@@ -63,6 +63,9 @@ std::string OptimizeOptions::signature() const {
 
 void optimize(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
     if (!o.any()) return;
+    // Folds and splits add symbols, about one per instruction at most: room
+    // for them at once, rather than moving every symbol as the table grows.
+    obj.symbols.reserve(obj.symbols.size() + 2 * obj.code.size() + 8);
     split_temporaries(obj);
     split_multiply_adds(obj);
     // The passes feed each other (a fold makes a constant branch, a removed
