@@ -105,8 +105,11 @@ double max_difference(const Arg& ci, const std::vector<float>& native, int n) {
     return worst;
 }
 
+// The instances are specialized, as a renderer's are once bound: the native
+// versions have the default parameter values as constants too.
 void interpreted(benchmark::State& state, std::string object, Size size) {
     ShaderInstance instance(load(object));
+    instance.specialize();
     Grid grid = make_grid(size);
     QuietHost host;
     Execution exec(instance, host);
@@ -188,6 +191,7 @@ void check_outputs() {
     Size s{32, 32};
     for (const ShaderCase& sc : kCases) {
         ShaderInstance instance(load(sc.object));
+        instance.specialize();
         Grid grid = make_grid(s);
         QuietHost host;
         Execution exec(instance, host);
