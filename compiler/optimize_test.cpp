@@ -439,6 +439,45 @@ surface t() {
     EXPECT_TRUE(same_outputs(before, at_O2(before)));
 }
 
+TEST(OptimizeCopyProp, PointwiseOpWritesThroughIntoItsOwnInput) {
+    // x = x * y + z: the madd may write x although it reads it, since it
+    // works point by point and component by component.
+    ShaderObject before;
+    ASSERT_TRUE(compile("surface t() { color x = color noise(P); x += color(u) * Os; Ci = x; }", before));
+    ShaderObject after = at_O2(before);
+    int x = symbol(after, "x");
+    bool madd_into_x = false;
+    for (const Instruction& ins : after.code)
+        madd_into_x = madd_into_x || (ins.op == "madd" && ins.args[0] == x && ins.args[3] == x);
+    EXPECT_TRUE(madd_into_x) << listing(after);
+    EXPECT_TRUE(same_outputs(before, after));
+}
+
+TEST(OptimizeCopyProp, ConstantAssignedOnceAtTopLevelReachesOtherRegions) {
+    // k is assigned once, outside every construct: the read inside the
+    // varying if reads the constant, and the multiply folds.
+    const char* src = R"(surface t() {
+        float k = 2;
+        float r = 0;
+        if (u > 0.5) r = k * 3;
+        Ci = color(r);
+    })";
+    ShaderObject before;
+    ASSERT_TRUE(compile(src, before));
+    ShaderObject after = at_O2(before);
+    EXPECT_EQ(count_op(after, "mul"), 0) << listing(after);
+    EXPECT_TRUE(same_outputs(before, after));
+    // Read before its one write (in a loop), a variable is not a constant.
+    const char* loop = R"(surface t() {
+        float i, f = 0, w;
+        for (i = 0; i < 3; i += 1) f += w;
+        w = 5;
+        Ci = color(f + w);
+    })";
+    ASSERT_TRUE(compile(loop, before));
+    EXPECT_TRUE(same_outputs(before, at_O2(before)));
+}
+
 // ---- dce ------------------------------------------------------------------------
 
 TEST(OptimizeDce, UnusedNoiseDisappears) {
@@ -626,6 +665,26 @@ surface t() {
     // The one left is early()'s: its returns need the block to leave.
     const Instruction& call = after.code[size_t(first_op(after, "functioncall"))];
     EXPECT_EQ(after.symbols[size_t(call.args[0])].value.strings, std::vector<std::string>{"early"});
+    EXPECT_TRUE(same_outputs(before, after));
+}
+
+TEST(OptimizeBranches, TrailingReturnGoesAndTakesTheBlockWithIt) {
+    // Every inlined `return expr;` that ends a body is a return at the
+    // block's end: removing it leaves no return, so the block goes too.
+    const char* src = R"(
+float sqr(float x) { return x * x; }
+float early(float x) { if (x > 0.5) return 1; return x; }
+surface t() { Ci = color(sqr(u), early(v), 0); }
+)";
+    ShaderObject before;
+    ASSERT_TRUE(compile(src, before));
+    ASSERT_EQ(count_op(before, "functioncall"), 2);
+    ASSERT_EQ(count_op(before, "return"), 3);
+    ShaderObject after = before;
+    EXPECT_TRUE(simplify_branches(after));
+    // early() keeps its block and its early return; its last return goes.
+    EXPECT_EQ(count_op(after, "functioncall"), 1) << listing(after);
+    EXPECT_EQ(count_op(after, "return"), 1) << listing(after);
     EXPECT_TRUE(same_outputs(before, after));
 }
 

@@ -1,8 +1,10 @@
 // Control flow that the code no longer needs: an `if` on a constant keeps
-// only the branch it takes; an `if` with two empty branches goes; and an
-// inlined function body with no `return` loses its functioncall block (the
-// block only exists to catch returns), which joins it to the code around
-// it for the region-local passes.
+// only the branch it takes; an `if` with two empty branches goes; a
+// `return` that ends its function's body outside any construct goes (every
+// point still running reaches the end anyway); and an inlined function body
+// with no `return` loses its functioncall block (the block only exists to
+// catch returns), which joins it to the code around it for the
+// region-local passes.
 #include "code_edit.h"
 #include "optimize.h"
 
@@ -11,14 +13,27 @@ namespace sheen {
 namespace {
 
 // Whether [begin, end) holds a return of the functioncall whose body it is
-// (returns inside nested functioncalls belong to those).
-bool has_own_return(const ShaderObject& obj, int begin, int end) {
+// (returns inside nested functioncalls belong to those), not counting the
+// ones being removed.
+bool has_own_return(const ShaderObject& obj, int begin, int end, const CodeEdit& edit) {
     for (int pc = begin; pc < end; ++pc) {
         const Instruction& ins = obj.code[size_t(pc)];
-        if (ins.op == "return") return true;
+        if (ins.op == "return" && !edit.removed(pc)) return true;
         if (ins.op == "functioncall") pc = ins.jump[0] - 1;
     }
     return false;
+}
+
+// The last instruction of [begin, end) at the block's own level (after
+// skipping whole constructs), or -1 if the block is empty or ends with one.
+int last_top_level(const ShaderObject& obj, int begin, int end) {
+    int last = -1;
+    for (int pc = begin; pc < end;) {
+        int e = construct_end(obj.code[size_t(pc)]);
+        last = e > pc ? -1 : pc;
+        pc = e > pc ? e : pc + 1;
+    }
+    return last;
 }
 
 }  // namespace
@@ -41,9 +56,16 @@ bool simplify_branches(ShaderObject& obj) {
                 edit.remove(pc);
                 changed = true;
             }
-        } else if (ins.op == "functioncall" && !has_own_return(obj, pc + 1, ins.jump[0])) {
-            edit.remove(pc);
-            changed = true;
+        } else if (ins.op == "functioncall") {
+            int end = ins.jump[0];
+            if (int last = last_top_level(obj, pc + 1, end); last >= 0 && obj.code[size_t(last)].op == "return") {
+                edit.remove(last);
+                changed = true;
+            }
+            if (!has_own_return(obj, pc + 1, end, edit)) {
+                edit.remove(pc);
+                changed = true;
+            }
         }
     }
     edit.apply(obj);

@@ -5,6 +5,9 @@
 //   is written again;
 // - `op t ...; ... assign x t`, with t a temporary read only there, becomes
 //   `op x ...` when nothing in between touches x.
+// And across regions, one case that needs no masks: a variable assigned a
+// constant once, at the top level of main, is that constant wherever it is
+// read after.
 #include "code_edit.h"
 #include "optimize.h"
 
@@ -34,6 +37,12 @@ public:
 private:
     std::unordered_map<int, int> copies_;
 };
+
+// Ops that compute each point's components from the same points' same
+// components, so that their result may be one of their inputs.
+bool elementwise(const std::string& op) {
+    return op == "add" || op == "sub" || op == "mul" || op == "div" || op == "neg" || op == "madd";
+}
 
 bool is_copy(const ShaderObject& obj, const Instruction& ins) {
     if (ins.op != "assign" || ins.args.size() != 2 || ins.written != 1u) return false;
@@ -101,11 +110,15 @@ bool write_through(ShaderObject& obj) {
         if (k < 0 || !is_copy(obj, obj.code[size_t(k)]) || obj.code[size_t(k)].args[1] != t) continue;
         int x = obj.code[size_t(k)].args[0];
         if (obj.symbols[size_t(x)].storage == Storage::Uniform && st.storage == Storage::Varying) continue;
-        // Nothing from the def to the copy may touch x, and the def must
-        // not read x (kernels do not expect their result to alias an input).
+        // Nothing between the def and the copy may touch x. The def may read
+        // x only if it works point by point and component by component
+        // (then its result can alias that input, x = x + y); other kernels
+        // do not expect their result to alias an input.
         bool touched = false;
-        for (size_t j = pc; j < size_t(k) && !touched; ++j)
+        for (size_t j = pc + 1; j < size_t(k) && !touched; ++j)
             for (int a : obj.code[j].args) touched = touched || a == x;
+        for (size_t i = 1; i < def.args.size() && !touched; ++i)
+            touched = def.args[i] == x && !elementwise(def.op);
         if (touched) continue;
         obj.code[pc].args[0] = x;
         edit.remove(k);
@@ -115,17 +128,62 @@ bool write_through(ShaderObject& obj) {
     return changed;
 }
 
+// A local or temporary whose one write is `x = constant` in main's top
+// level (outside every construct, so it runs once for every point, before
+// anything after it) holds that constant wherever it is read after: those
+// reads read the constant, across regions too.
+bool forward_single_constants(ShaderObject& obj) {
+    SymbolUses uses = count_uses(obj);
+    std::vector<int> constant_of(obj.symbols.size(), -1), written_at(obj.symbols.size(), -1);
+    bool any = false;
+    for (int pc = obj.main_begin; pc < int(obj.code.size());) {
+        const Instruction& ins = obj.code[size_t(pc)];
+        int end = construct_end(ins);
+        if (end > pc) {
+            pc = end;
+            continue;
+        }
+        if (is_copy(obj, ins)) {
+            int x = ins.args[0], k = ins.args[1];
+            const Symbol& sx = obj.symbols[size_t(x)];
+            if (obj.symbols[size_t(k)].kind == SymbolKind::Const && !observable(sx) && uses.writes[size_t(x)] == 1)
+                constant_of[size_t(x)] = k, written_at[size_t(x)] = pc, any = true;
+        }
+        ++pc;
+    }
+    if (!any) return false;
+    // A read at or before the write sees the symbol unassigned: keep those.
+    for (int pc = 0; pc < int(obj.code.size()); ++pc)
+        for (int a : obj.code[size_t(pc)].args)
+            if (constant_of[size_t(a)] >= 0 && pc < written_at[size_t(a)]) constant_of[size_t(a)] = -1;
+    bool changed = false;
+    for (int pc = 0; pc < int(obj.code.size()); ++pc) {
+        Instruction& ins = obj.code[size_t(pc)];
+        for (size_t i = 0; i < ins.args.size(); ++i) {
+            int k = constant_of[size_t(ins.args[i])];
+            if (k >= 0 && !ins.writes(i)) ins.args[i] = k, changed = true;
+        }
+    }
+    return changed;
+}
+
 }  // namespace
 
+// Writing through first: forwarding reads to a temporary would give it
+// more readers than the one copy that write-through needs.
 bool propagate_copies(ShaderObject& obj) {
-    bool changed = forward_copies(obj, [](int) { return false; });
+    bool changed = write_through(obj);
+    changed |= forward_single_constants(obj);
+    changed |= forward_copies(obj, [](int) { return false; });
     changed |= write_through(obj);
     return changed;
 }
 
 bool fold_and_propagate(ShaderObject& obj, bool constants, bool algebra, FrameQueries frame) {
+    bool changed = write_through(obj);
+    changed |= forward_single_constants(obj);
     CodeEdit edit(obj);
-    bool changed = forward_copies(obj, [&](int pc) { return fold_at(obj, pc, constants, algebra, frame, edit); });
+    changed |= forward_copies(obj, [&](int pc) { return fold_at(obj, pc, constants, algebra, frame, edit); });
     edit.apply(obj);
     changed |= write_through(obj);
     return changed;
