@@ -25,11 +25,17 @@ Execution::Execution(const ShaderInstance& instance, ShadingHost& host, ShadingO
 void Execution::allocate() {
     size_t nf = 0, ns = 0;
     symbols_.assign(object_.symbols.size(), Arg{});
+    // A symbol no instruction names (the optimizer leaves some behind, and
+    // keeps the table's numbering for the instance's parameters) gets one
+    // value rather than a plane per component.
+    std::vector<uint8_t> named(object_.symbols.size(), 0);
+    for (int sym : master_.operands()) named[size_t(sym)] = 1;
     for (size_t i = 0; i < object_.symbols.size(); ++i) {
         const Symbol& s = object_.symbols[i];
         Arg& a = symbols_[i];
         a.type = s.type;
-        a.varying = s.storage == Storage::Varying;
+        a.varying = s.storage == Storage::Varying &&
+                    (named[i] || s.kind == SymbolKind::Param || s.kind == SymbolKind::Global);
         a.comps = floats_per_element(s.type);
         a.elements = std::max(1, s.type.arraylen);
         a.npoints = a.varying ? npoints_ : 1;
