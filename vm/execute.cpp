@@ -202,6 +202,7 @@ bool Execution::run(const Grid& grid) {
     bind_inputs();
     stats_ = {};
     errors_ = 0;
+    reported_.clear();
     stopped_ = nan_reported_ = false;
     random_state_ = 0x9e3779b9u;
     // The outermost run mask, all points on, is never changed by a run (leave()
@@ -427,8 +428,11 @@ void Execution::run_light_block(int pc) {
 
 // ---- checks and errors -------------------------------------------------------------
 
+// Each instruction reports each message once per run: a failing call in a
+// loop would otherwise repeat it every iteration.
 void Execution::runtime_error(const Instruction& ins, const std::string& message) {
     ++errors_;
+    if (!reported_.emplace(&ins, message).second) return;
     const std::string& file = ins.file < int(object_.source_files.size()) ? object_.source_files[size_t(ins.file)] : "";
     host_.error(RuntimeError{file, ins.line, message});
 }

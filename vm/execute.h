@@ -79,7 +79,8 @@ private:
     const Instruction* current_ = nullptr;
     bool stopped_ = false, nan_reported_ = false;
     int errors_ = 0;
-    std::set<std::pair<const Instruction*, std::string>> warned_;  // warnings are given once
+    std::set<std::pair<const Instruction*, std::string>> warned_;    // warnings are given once
+    std::set<std::pair<const Instruction*, std::string>> reported_;  // errors, once per run
     uint32_t random_state_ = 0x9e3779b9u;
 
     void allocate();
