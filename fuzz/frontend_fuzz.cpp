@@ -2,19 +2,112 @@
 // (preprocess, lex, parse, check, lower, optimize at -O2). Errors in the
 // input are fine; an exception escaping the compiler, a crash or a
 // sanitizer report is a bug. A shader that compiles must also survive the
-// object-file round trip, and specialization with its default values
-// (which optimizes again, with the parameters folded).
+// object-file round trip, and must shade a small grid the same at -O0 as
+// at -O2 with its instance specialized (a differential check of the
+// optimizer: a difference aborts).
 #include "compile.h"
+#include "execute.h"
 #include "roundtrip.h"
 #include "shader.h"
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
+namespace {
+
+using namespace sheen;
+
+// Swallows what shaders print and report: only the values are compared.
+class SilentHost : public DefaultHost {
+public:
+    void print(const std::string&) override {}
+    void error(const RuntimeError&) override {}
+    void warning(const RuntimeError&) override {}
+};
+
+struct Shaded {
+    bool ok = false;  // ran to the end without a run-time error
+    std::unique_ptr<Execution> exec;
+};
+
+// Runs an instance on a 2x2 grid with a small budget (fuzzed loops can be endless).
+Shaded shade(const ShaderInstance& instance, SilentHost& host) {
+    ShadingOptions options;
+    options.instruction_budget = 20000;
+    Shaded s;
+    s.exec = std::make_unique<Execution>(instance, host, options);
+    try {
+        s.ok = s.exec->run(Grid::unit_square(2, 2));
+    } catch (const UsageError&) {
+        s.ok = false;  // a default in a space the host does not know, say
+    }
+    return s;
+}
+
+bool finite_values(const Arg& a) {
+    if (a.type.base == BaseType::String) return true;
+    for (int e = 0; e < a.elements; ++e)
+        for (int c = 0; c < a.comps; ++c)
+            for (int i = 0; i < a.npoints; ++i)
+                if (!std::isfinite(a.at(c, i, e))) return false;
+    return true;
+}
+
+// The optimizer may turn x*0 into +0 for an infinite or NaN x and keeps -0
+// as -0 (docs/optimizer.md): compare finite values with ==, and skip
+// outputs where either side is not finite.
+bool same_values(const Arg& a, const Arg& b) {
+    if (!finite_values(a) || !finite_values(b)) return true;
+    int n = std::max(a.npoints, b.npoints);
+    for (int e = 0; e < a.elements; ++e) {
+        if (a.type.base == BaseType::String) {
+            for (int i = 0; i < n; ++i)
+                if (*a.str(i, e) != *b.str(i, e)) return false;
+            continue;
+        }
+        for (int c = 0; c < a.comps; ++c)
+            for (int i = 0; i < n; ++i)
+                if (a.at(c, i, e) != b.at(c, i, e)) return false;
+    }
+    return true;
+}
+
+void check_optimizer(const std::string& text, const ShaderObject& optimized) {
+    SourceManager sources;
+    std::ostringstream messages;
+    Diagnostics diags(sources, messages);
+    CompileOptions o0;
+    o0.optimize = OptimizeOptions::level(0);
+    std::optional<ShaderObject> plain = compile_text("fuzz.sl", text, o0, diags);
+    if (!plain) {
+        std::fprintf(stderr, "compiles at -O2 but not at -O0\n");
+        std::abort();
+    }
+    ShaderInstance reference(std::make_shared<const ShaderMaster>(*plain));
+    ShaderInstance specialized(std::make_shared<const ShaderMaster>(optimized));
+    specialized.specialize();
+    SilentHost host;
+    Shaded a = shade(reference, host), b = shade(specialized, host);
+    if (!a.ok || !b.ok) return;  // errors and budget stops may fall at other points
+    for (const Symbol& s : plain->symbols) {
+        if (s.kind != SymbolKind::Global && !(s.kind == SymbolKind::Param && s.output)) continue;
+        const Arg *va = a.exec->value(s.name), *vb = b.exec->value(s.name);
+        if (!va || !vb || !(va->type == vb->type)) continue;
+        if (!same_values(*va, *vb)) {
+            std::fprintf(stderr, "-O0 and -O2 (specialized) give different values of %s\n", s.name.c_str());
+            std::abort();
+        }
+    }
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    using namespace sheen;
     std::string text(reinterpret_cast<const char*>(data), size);
     SourceManager sources;
     // The diagnostics are not checked, but writing them runs the code that
@@ -26,7 +119,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::optional<ShaderObject> obj = compile_text("fuzz.sl", text, CompileOptions{}, diags);
     if (!obj) return 0;
     fuzz::check_round_trip(*obj, "the compiled shader");
-    ShaderInstance instance(std::make_shared<const ShaderMaster>(*obj));
-    instance.specialize();
+    check_optimizer(text, *obj);
     return 0;
 }
