@@ -244,10 +244,6 @@ void Execution::run_block(int begin, int end) {
         }
         switch (op.kind) {
         case K::Kernel: case K::Missing: run_kernel(pc); ++pc; break;
-        case K::Skip:  // folded into the instruction before: counted as if it ran
-            stats_.point_instructions += op.uniform ? 1 : uint64_t(current().count);
-            ++pc;
-            break;
         case K::If: run_if(pc); pc = op.jump[1]; break;
         case K::Loop: run_loop(pc); pc = op.jump[3]; break;
         case K::Break: case K::Continue: {

@@ -1,5 +1,6 @@
 #include "shader.h"
 
+#include "code_edit.h"
 #include "kernel_table.h"
 
 #include <fmt/format.h>
@@ -46,63 +47,7 @@ ShaderMaster::ShaderMaster(ShaderObject object) : object_(std::move(object)) {
         }
         ops_.push_back(op);
     }
-    fold_assigns();
     find_cleared();
-}
-
-namespace {
-
-// Kernels that write only part of their result (an element, a component)
-// and keep the rest: their result's old value matters.
-bool partial_write(const std::string& op) {
-    return op == "aassign" || op == "setcomp" || op == "setxcomp" || op == "setycomp" || op == "setzcomp";
-}
-
-}  // namespace
-
-// `op $t! ...; assign x! $t` where $t is a temporary used nowhere else, of
-// x's type and storage: the op writes x itself and the assign is skipped.
-// Both run under the same run mask (they are adjacent and no jump lands
-// between them), so x gets the same value at the same points, one pass over
-// the grid sooner. The folded op must not read x (kernels do not expect
-// their result to alias an input) and must write all of its result.
-void ShaderMaster::fold_assigns() {
-    const auto& code = object_.code;
-    std::vector<uint8_t> target(code.size() + 1, 0);
-    for (const PreparedOp& op : ops_)
-        if (op.kind != PreparedOp::Kind::Kernel && op.kind != PreparedOp::Kind::Missing)
-            for (int j : op.jump)
-                if (j >= 0 && size_t(j) <= code.size()) target[size_t(j)] = 1;
-    if (size_t(object_.main_begin) <= code.size()) target[size_t(object_.main_begin)] = 1;
-    for (const Symbol& s : object_.symbols)
-        if (s.has_init_code()) {
-            if (size_t(s.init_begin) <= code.size()) target[size_t(s.init_begin)] = 1;
-            if (size_t(s.init_end) <= code.size()) target[size_t(s.init_end)] = 1;
-        }
-    std::vector<int> refs(object_.symbols.size(), 0);
-    for (int sym : operands_) ++refs[size_t(sym)];
-    for (size_t pc = 0; pc + 1 < code.size(); ++pc) {
-        PreparedOp &a = ops_[pc], &b = ops_[pc + 1];
-        const Instruction &ia = code[pc], &ib = code[pc + 1];
-        if (a.kind != PreparedOp::Kind::Kernel || b.kind != PreparedOp::Kind::Kernel || target[pc + 1]) continue;
-        if (ib.op != "assign" || b.operand_count != 2 || a.operand_count < 1 || partial_write(ia.op)) continue;
-        if (!ia.writes(0)) continue;
-        bool other_writes = false;
-        for (int k = 1; k < a.operand_count; ++k) other_writes = other_writes || ia.writes(size_t(k));
-        if (other_writes) continue;
-        int t = operands_[size_t(a.first_operand)];
-        int x = operands_[size_t(b.first_operand)];
-        if (operands_[size_t(b.first_operand + 1)] != t || t == x || refs[size_t(t)] != 2) continue;
-        const Symbol &st = object_.symbols[size_t(t)], &sx = object_.symbols[size_t(x)];
-        if (st.kind != SymbolKind::Temp || !(st.type == sx.type) || st.storage != sx.storage || st.type.arraylen != 0)
-            continue;
-        bool reads_x = false;
-        for (int k = 1; k < a.operand_count; ++k) reads_x = reads_x || operands_[size_t(a.first_operand + k)] == x;
-        if (reads_x) continue;
-        operands_[size_t(a.first_operand)] = x;
-        b.kind = PreparedOp::Kind::Skip;
-        ++pc;  // the skipped assign folds nothing further
-    }
 }
 
 void ShaderMaster::find_cleared() {
@@ -115,7 +60,7 @@ void ShaderMaster::find_cleared() {
     std::vector<uint8_t> top(code.size(), 0);
     for (size_t pc = size_t(std::max(0, object_.main_begin)); pc < code.size();) {
         const PreparedOp& op = ops_[pc];
-        if (op.kind == K::Kernel || op.kind == K::Skip) {
+        if (op.kind == K::Kernel) {
             top[pc] = 1;
             ++pc;
             continue;
@@ -133,7 +78,6 @@ void ShaderMaster::find_cleared() {
     std::vector<uint8_t> seen(object_.symbols.size(), 0);
     for (size_t pc = 0; pc < code.size(); ++pc) {
         const PreparedOp& op = ops_[pc];
-        if (op.kind == K::Skip) continue;  // its operands are not touched
         for (int k = 0; k < op.operand_count; ++k) {
             int sym = operands_[size_t(op.first_operand + k)];
             if (seen[size_t(sym)]) continue;
@@ -148,7 +92,7 @@ void ShaderMaster::find_cleared() {
             if (!read_too) cleared_[size_t(sym)] = 0;
         }
     }
-    // What no instruction touches (temporaries of folded assigns) needs no reset.
+    // What no instruction touches (symbols the optimizer left behind) needs no reset.
     for (size_t i = 0; i < seen.size(); ++i)
         if (!seen[i]) cleared_[i] = 0;
 }

@@ -30,7 +30,6 @@ struct PreparedOp {
     enum class Kind : uint8_t {
         Kernel, If, Loop, Break, Continue, FunctionCall, Return, Illuminance, Illuminate, Solar, Gather,
         Missing,  // no kernel for these operand types: a run-time error if reached
-        Skip,     // an assign folded into the instruction before it: counted, not run
     };
     Kind kind = Kind::Kernel;
     Kernel kernel = nullptr;
@@ -72,7 +71,6 @@ private:
     mutable std::mutex cache_mutex_;
     mutable std::map<std::string, std::shared_ptr<const ShaderMaster>> cache_;
 
-    void fold_assigns();
     void find_cleared();
 };
 
