@@ -3,6 +3,8 @@
 
 #include <sheen/version.h>
 
+#include "command_line.h"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -15,7 +17,7 @@
 namespace {
 
 constexpr int kExitCompileError = 1;
-constexpr int kExitUsage = 2;
+constexpr int kExitUsage = sheen::tools::kExitUsage;
 
 bool write_file(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
@@ -51,16 +53,7 @@ int main(int argc, char** argv) {
     app.add_option("-W", warning_option, "-Werror: treat warnings as errors")->check(CLI::IsMember({"error"}));
     app.add_flag("-w", no_warnings, "suppress warnings");
     app.set_version_flag("--version", fmt::format("slc (Sheen) {}", SHEEN_VERSION_STRING));
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        app.exit(e);
-        return kExitUsage;
-    }
+    if (auto status = sheen::tools::parse_command_line(app, argc, argv)) return *status;
     if (!output.empty() && inputs.size() > 1) {
         std::cerr << "slc: error: -o needs exactly one input file\n";
         return kExitUsage;

@@ -7,6 +7,8 @@
 
 #include <sheen/version.h>
 
+#include "command_line.h"
+
 #include <CLI/CLI.hpp>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
@@ -20,7 +22,7 @@
 namespace {
 
 constexpr int kExitRuntimeError = 1;
-constexpr int kExitUsage = 2;
+constexpr int kExitUsage = sheen::tools::kExitUsage;
 
 struct NamedValues {
     std::string name;
@@ -150,16 +152,7 @@ int main(int argc, char** argv) {
     app.add_flag("--needs", needs, "print what the code that runs needs (after specialization), as sltell --json does");
     app.set_version_flag("--version", fmt::format("slrun (Sheen) {}", SHEEN_VERSION_STRING));
     std::reverse(args.begin(), args.end());
-    try {
-        app.parse(args);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        app.exit(e);
-        return kExitUsage;
-    }
+    if (auto status = sheen::tools::parse_command_line(app, args)) return *status;
     if (images.size() % 2 != 0) {
         std::cerr << "slrun: error: -o takes a variable name and a file name\n";
         return kExitUsage;

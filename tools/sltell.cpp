@@ -5,6 +5,8 @@
 #include "object.h"
 #include "param_info.h"
 
+#include "command_line.h"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -19,7 +21,6 @@
 namespace {
 
 constexpr int kExitCannotRead = 1;
-constexpr int kExitUsage = 2;
 
 // The directories of colon-separated search paths; empty entries are skipped.
 std::vector<std::string> search_dirs(const std::vector<std::string>& paths) {
@@ -78,11 +79,7 @@ int main(int argc, char** argv) {
                    "$SHEEN_SHADER_PATH)")
         ->allow_extra_args(false);
     app.add_option("shader", shader, "An object file, or a shader name looked up in the search path")->required();
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : kExitUsage;
-    }
+    if (auto status = sheen::tools::parse_command_line(app, argc, argv)) return *status;
 
     if (paths.empty()) paths.push_back(".");
     if (const char* env = std::getenv("SHEEN_SHADER_PATH")) paths.push_back(env);
