@@ -34,15 +34,7 @@ public:
     bool query(std::string_view kind, ustring name, TypeDesc type, float* floats, ustring* strings) override {
         if (!frame_.host || (kind != "option" && kind != "rendererinfo")) return failed = true, false;
         HostValue v;
-        if (!frame_.host->query(std::string(kind), *name, v)) return false;
-        size_t elements = size_t(std::max(1, type.arraylen));
-        if (type.base == BaseType::String) {
-            if (v.strings.size() != elements) return false;
-            for (size_t e = 0; e < elements; ++e) strings[e] = intern(v.strings[e]);
-        } else {
-            if (v.floats.size() != elements * size_t(type.components())) return false;
-            std::copy(v.floats.begin(), v.floats.end(), floats);
-        }
+        if (!frame_.host->query(std::string(kind), *name, v) || !store_host_value(v, type, floats, strings)) return false;
         return found = true;
     }
 
@@ -133,12 +125,11 @@ bool fold_instruction(ShaderObject& obj, int pc, FrameQueries frame, CodeEdit& e
         if (ins.writes(i) && obj.symbols[size_t(ins.args[i])].type.arraylen != 0) return false;
     std::vector<std::pair<size_t, ConstValue>> results;
     if (!evaluate(obj, ins, frame, results) || results.empty()) return false;
-    Instruction original = ins;  // obj.symbols grows below; ins stays valid, but be plain about it
     std::vector<Instruction> assigns;
     for (auto& [i, value] : results) {
-        int dst = original.args[i];
+        int dst = ins.args[i];
         int k = constant_symbol(obj, obj.symbols[size_t(dst)].type, value);
-        assigns.push_back(assignment(original, dst, k));
+        assigns.push_back(assignment(ins, dst, k));
     }
     for (size_t i = 0; i + 1 < assigns.size(); ++i) edit.insert_before(pc, assigns[i]);
     obj.code[size_t(pc)] = assigns.back();

@@ -12,6 +12,7 @@
 
 namespace sheen {
 
+class CodeEdit;
 class ShadingHost;
 
 struct OptimizeOptions {
@@ -57,7 +58,6 @@ bool propagate_copies(ShaderObject&);
 // operations folds at once (optimize() runs this when both passes are on).
 bool fold_and_propagate(ShaderObject&, bool constants, bool algebra, FrameQueries frame);
 // Folds the one instruction at pc (extra results' assignments go to `edit`).
-class CodeEdit;
 bool fold_at(ShaderObject&, int pc, bool constants, bool algebra, FrameQueries frame, CodeEdit& edit);
 bool eliminate_dead_code(ShaderObject&);
 bool eliminate_common_subexpressions(ShaderObject&);
