@@ -532,16 +532,7 @@ void Execution::warning(const KernelContext& ctx, const std::string& message) {
 // host has none or it does not fit (a string for a float, 2 numbers for a point).
 bool Execution::query(std::string_view kind, ustring name, TypeDesc type, float* floats, ustring* strings) {
     HostValue v;
-    if (!host_.query(std::string(kind), *name, v)) return false;
-    size_t elements = size_t(std::max(1, type.arraylen));
-    if (type.base == BaseType::String) {
-        if (v.strings.size() != elements) return false;
-        for (size_t e = 0; e < elements; ++e) strings[e] = intern(v.strings[e]);
-        return true;
-    }
-    if (v.floats.size() != elements * size_t(type.components())) return false;
-    std::copy(v.floats.begin(), v.floats.end(), floats);
-    return true;
+    return host_.query(std::string(kind), *name, v) && store_host_value(v, type, floats, strings);
 }
 
 const Arg* Execution::value(std::string_view name) const {

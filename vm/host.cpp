@@ -1,11 +1,26 @@
 #include "host.h"
 
+#include "kernel.h"
+
 #include <sheen/version.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
 namespace sheen {
+
+bool store_host_value(const HostValue& v, TypeDesc type, float* floats, const std::string** strings) {
+    size_t elements = size_t(std::max(1, type.arraylen));
+    if (type.base == BaseType::String) {
+        if (v.strings.size() != elements) return false;
+        for (size_t e = 0; e < elements; ++e) strings[e] = intern(v.strings[e]);
+        return true;
+    }
+    if (v.floats.size() != elements * size_t(type.components())) return false;
+    std::copy(v.floats.begin(), v.floats.end(), floats);
+    return true;
+}
 
 namespace {
 

@@ -18,6 +18,11 @@ struct HostValue {
     std::vector<std::string> strings;
 };
 
+// Puts a host datum into a kernel's result of `type` (every element; strings
+// interned); false when it does not fit (a string for a float, 2 numbers
+// for a point).
+bool store_host_value(const HostValue& v, TypeDesc type, float* floats, const std::string** strings);
+
 struct RuntimeError {
     std::string file;  // the shader's source file
     int line = 0;
