@@ -31,7 +31,7 @@ bool foldable(const ShaderObject& obj, int begin, int end, int target) {
         if (ins.op == "loop" || ins.op == "functioncall" || ins.op == "illuminance" || ins.op == "illuminate" ||
             ins.op == "solar" || ins.op == "gather" || ins.op == "break" || ins.op == "continue" || ins.op == "return")
             return false;
-        if (const Builtin* b = reg.find(ins.op); b && b->any_has(kSceneDependent)) return false;
+        if (const Builtin* b = reg.find(ins.op.name()); b && b->any_has(kSceneDependent)) return false;
         bool result_is_color = !ins.args.empty() && obj.symbols[size_t(ins.args[0])].type.is_color();
         for (size_t i = 0; i < ins.args.size(); ++i) {
             int sym = ins.args[i];

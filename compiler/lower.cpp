@@ -513,7 +513,7 @@ void Lowering::infer_storage() {
         bool varying_input = false;
         for (size_t i = 0; i < ins.args.size(); ++i)
             if (!ins.writes(i) && is_varying(ins.args[i])) varying_input = true;
-        const Builtin* b = reg.find(ins.op);
+        const Builtin* b = reg.find(ins.op.name());
         // Message passing converts at run time, and reports failure by its result.
         if (!varying_input || (b && b->any_has(kQueriesHost))) continue;
         for (size_t i = 0; i < ins.args.size(); ++i) {

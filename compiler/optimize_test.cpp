@@ -936,8 +936,8 @@ TEST(OptimizePipeline, StdlibShadersKeepTheirResults) {
         ShaderObject again = o2;
         optimize(again, OptimizeOptions::level(2));
         std::vector<std::string> ops_again, ops_o2;
-        for (const Instruction& ins : again.code) ops_again.push_back(ins.op);
-        for (const Instruction& ins : o2.code) ops_o2.push_back(ins.op);
+        for (const Instruction& ins : again.code) ops_again.push_back(ins.op.name());
+        for (const Instruction& ins : o2.code) ops_o2.push_back(ins.op.name());
         EXPECT_EQ(ops_again, ops_o2);
     }
 }

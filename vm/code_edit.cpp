@@ -7,23 +7,8 @@
 
 namespace sheen {
 
-// By first letter: the passes ask this of every instruction many times.
-bool is_control(const std::string& op) {
-    if (op.empty()) return false;
-    switch (op[0]) {
-    case 'i': return op == "if" || op == "illuminance" || op == "illuminate";
-    case 'l': return op == "loop";
-    case 'b': return op == "break";
-    case 'c': return op == "continue";
-    case 'f': return op == "functioncall";
-    case 'r': return op == "return";
-    case 's': return op == "solar";
-    case 'g': return op == "gather";
-    default: return false;
-    }
-}
-
 int construct_end(const Instruction& ins) {
+    if (!ins.op.control()) return -1;
     if (ins.op == "if" || ins.op == "gather") return ins.jump[1];
     if (ins.op == "loop") return ins.jump[3];
     if (ins.op == "functioncall" || ins.op == "illuminance" || ins.op == "illuminate" || ins.op == "solar")
@@ -51,89 +36,7 @@ std::vector<uint8_t> region_starts(const ShaderObject& obj) {
     return start;
 }
 
-bool partial_write(const std::string& op) {
-    if (op.size() < 7 || (op[0] != 'a' && op[0] != 's')) return false;
-    return op == "aassign" || op == "setcomp" || op == "setxcomp" || op == "setycomp" || op == "setzcomp";
-}
-
 bool observable(const Symbol& s) { return s.kind == SymbolKind::Global || s.kind == SymbolKind::Param; }
-
-namespace {
-
-constexpr uint32_t kUnknownOp = 1u << 31;
-
-// Every op's builtin flags (the union over its signatures) in one table:
-// the operators that are not builtins have none, and are all pure. The
-// passes ask for every instruction many times, so the table is open
-// addressing on a cheap hash rather than a std::unordered_map.
-class OpFlagTable {
-public:
-    OpFlagTable() {
-        for (const char* o : {"assign", "add", "sub", "mul", "div", "neg", "not", "dot", "cross", "lt", "le", "gt",
-                              "ge", "eq", "neq", "and", "or", "aref", "aassign", "construct", "madd"})
-            insert(o, 0);
-        for (const Builtin& b : BuiltinRegistry::standard().all()) {
-            uint32_t flags = 0;
-            for (const BuiltinSignature& s : b.signatures) flags |= s.flags;
-            insert(b.name, flags);
-        }
-    }
-    uint32_t find(const std::string& op) const {
-        for (size_t h = hash(op);; h = (h + 1) % kSlots) {
-            const Slot& s = slots_[h];
-            if (s.name.empty()) return kUnknownOp;
-            if (s.name == op) return s.flags;
-        }
-    }
-
-private:
-    static constexpr size_t kSlots = 1024;  // far more than the builtins: short probes
-    struct Slot {
-        std::string name;
-        uint32_t flags = 0;
-    };
-    std::vector<Slot> slots_ = std::vector<Slot>(kSlots);
-
-    static size_t hash(const std::string& s) {
-        uint32_t h = 2166136261u;  // FNV-1a
-        for (unsigned char c : s) h = (h ^ c) * 16777619u;
-        return h % kSlots;
-    }
-    void insert(const std::string& name, uint32_t flags) {
-        size_t h = hash(name);
-        while (!slots_[h].name.empty() && slots_[h].name != name) h = (h + 1) % kSlots;
-        slots_[h] = {name, flags};
-    }
-};
-
-uint32_t op_flags(const std::string& op) {
-    static const OpFlagTable table;
-    return table.find(op);
-}
-
-}  // namespace
-
-OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
-    OpTraits t;
-    if (is_control(ins.op)) {
-        t.control = true;
-        return t;
-    }
-    uint32_t flags = op_flags(ins.op);
-    if (flags & kUnknownOp) return t;  // unknown to the registry: leave it alone
-    bool has_string = false;
-    for (int a : ins.args) has_string = has_string || obj.symbols[size_t(a)].type.base == BaseType::String;
-    constexpr uint32_t kScene = kNotConstant | kQueriesHost | kCallsLights | kUsesTextures | kTracesRays |
-                                kSideEffects | kNeedsDerivatives | kAlwaysVarying;
-    t.removable = !(flags & kSideEffects);
-    t.foldable = t.removable && !(flags & kScene);
-    t.repeatable = t.removable && !(flags & (kNotConstant | kTracesRays | kQueriesHost));
-    t.whole_write = ins.written == 1u && !partial_write(ins.op) && !(flags & kQueriesHost);
-    // Strings name spaces, patterns and formats, which can fail at run time;
-    // aref fails out of range.
-    t.hoistable = t.foldable && !has_string && ins.op != "aref" && !partial_write(ins.op);
-    return t;
-}
 
 void CodeEdit::remove_range(int begin, int end) {
     for (int pc = begin; pc < end; ++pc) remove(pc);

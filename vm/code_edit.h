@@ -5,7 +5,9 @@
 #pragma once
 
 #include "object.h"
+#include "registry.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -13,7 +15,7 @@ namespace sheen {
 
 // if, loop, break, continue, functioncall, return, illuminance, illuminate,
 // solar and gather: the instructions that change the run mask.
-bool is_control(const std::string& op);
+inline bool is_control(Op op) { return op.control(); }
 // Where a construct's extent ends (the instruction after its last block);
 // -1 for break, continue and return, which have none.
 int construct_end(const Instruction&);
@@ -33,11 +35,33 @@ struct OpTraits {
     bool whole_write = false;   // writes all of argument 0 and nothing else
     bool hoistable = false;     // may run where it was not asked for (no errors, no host)
 };
-OpTraits op_traits(const ShaderObject&, const Instruction&);
+// Inline: the passes ask it of every instruction, and a call returning the
+// struct through memory costs more than the few tests it makes.
+inline OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
+    OpTraits t;
+    if (is_control(ins.op)) {
+        t.control = true;
+        return t;
+    }
+    if (!ins.op.known()) return t;  // unknown to the registry: leave it alone
+    uint32_t flags = ins.op.builtin_flags();
+    constexpr uint32_t kScene = kNotConstant | kQueriesHost | kCallsLights | kUsesTextures | kTracesRays |
+                                kSideEffects | kNeedsDerivatives | kAlwaysVarying;
+    t.removable = !(flags & kSideEffects);
+    t.foldable = t.removable && !(flags & kScene);
+    t.repeatable = t.removable && !(flags & (kNotConstant | kTracesRays | kQueriesHost));
+    t.whole_write = ins.written == 1u && !ins.op.partial_write() && !(flags & kQueriesHost);
+    // Strings name spaces, patterns and formats, which can fail at run time;
+    // aref fails out of range.
+    t.hoistable = t.foldable && ins.op != "aref" && !ins.op.partial_write() &&
+                  std::none_of(ins.args.begin(), ins.args.end(),
+                               [&](int a) { return obj.symbols[size_t(a)].type.base == BaseType::String; });
+    return t;
+}
 
 // Kernels that write only part of their result (an element, a component)
 // and keep the rest, so that their result's old value matters.
-bool partial_write(const std::string& op);
+inline bool partial_write(Op op) { return op.partial_write(); }
 
 // Symbols whose values outlive the code: globals and parameters (the host and
 // message passing read them). Writes to them are never dead.

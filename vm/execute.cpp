@@ -284,7 +284,7 @@ void Execution::run_kernel(int pc) {
     if (op.kind == PreparedOp::Kind::Missing) {
         std::vector<TypeDesc> types;
         for (int i = 0; i < op.operand_count; ++i) types.push_back(args[i].type);
-        runtime_error(ins, fmt::format("'{}' is not implemented yet for operands '{}'", ins.op,
+        runtime_error(ins, fmt::format("'{}' is not implemented yet for operands '{}'", ins.op.name(),
                                        operand_code(types.data(), int(types.size()))));
         return;
     }
@@ -448,7 +448,7 @@ void Execution::check_nan(const Instruction& ins, const Arg* args) {
                     if (a.varying && !cur.bits[size_t(i)]) continue;
                     float v = a.plane(c, e)[i];
                     if (std::isfinite(v)) continue;
-                    runtime_error(ins, fmt::format("'{}' produced {} in '{}' (debugnan)", ins.op,
+                    runtime_error(ins, fmt::format("'{}' produced {} in '{}' (debugnan)", ins.op.name(),
                                                    std::isnan(v) ? "NaN" : "an infinity",
                                                    object_.symbols[size_t(ins.args[k])].name));
                     nan_reported_ = true;

@@ -87,24 +87,30 @@ void compute_needs(ShaderObject& obj) {
     obj.calls_lights = obj.traces_rays = false;
     const auto& reg = BuiltinRegistry::standard();
     std::set<std::string> read, written, derivs, categories, textures;
+    // Per symbol, whether it is in `read` and `written` already: most
+    // operands are globals met before, and a set insertion compares strings.
+    std::vector<uint8_t> is_read(obj.symbols.size(), 0), is_written(obj.symbols.size(), 0);
     GlobalFlow flow(obj);
     for (const Instruction& ins : obj.code) {
         bool whole = op_traits(obj, ins).whole_write;
         for (size_t i = 0; i < ins.args.size(); ++i) {
-            const Symbol& s = obj.symbols[ins.args[i]];
+            int sym = ins.args[i];
+            const Symbol& s = obj.symbols[size_t(sym)];
             if (s.kind != SymbolKind::Global) continue;
-            (ins.writes(i) ? written : read).insert(s.name);
             // An op that may keep part of what it writes reads it too.
-            if (ins.writes(i) && !(i == 0 && whole)) read.insert(s.name);
+            bool reads = !ins.writes(i) || !(i == 0 && whole);
+            if (ins.writes(i) && !is_written[size_t(sym)]) written.insert(s.name), is_written[size_t(sym)] = 1;
+            if (reads && !is_read[size_t(sym)]) read.insert(s.name), is_read[size_t(sym)] = 1;
         }
-        const Builtin* b = reg.find(ins.op);
-        if (b) {
+        uint32_t flags = ins.op.builtin_flags();
+        if (ins.op.known()) {
             for (const ImplicitUse& u : implicit_uses())
                 if (ins.op == u.builtin)
                     for (const char* g : u.reads) read.insert(g);
-            if (b->any_has(kCallsLights)) obj.calls_lights = true;
-            if (b->any_has(kTracesRays)) obj.traces_rays = true;
-            if (b->any_has(kUsesTextures) && ins.op != "bake") {
+            if (flags & kCallsLights) obj.calls_lights = true;
+            if (flags & kTracesRays) obj.traces_rays = true;
+            if ((flags & kUsesTextures) && ins.op != "bake") {
+                const Builtin* b = reg.find(ins.op.name());
                 size_t name_arg = b->signatures[0].result.is_void() ? 0 : 1;
                 if (name_arg < ins.args.size()) {
                     const Symbol& n = obj.symbols[ins.args[name_arg]];
@@ -112,16 +118,17 @@ void compute_needs(ShaderObject& obj) {
                 }
             }
         }
-        if (ins.op == "texture" && ins.args.size() >= 2) {
+        if ((flags & kUsesTextures) && ins.op == "texture" && ins.args.size() >= 2) {
             // texture(name) with no coordinates reads s and t.
             bool coords = ins.args.size() > 2 && obj.symbols[ins.args[2]].type.is_float();
             if (!coords) read.insert({"s", "t"}), derivs.insert({"s", "t"});
         }
-        if (takes_derivatives(ins.op)) {
+        if ((flags & kNeedsDerivatives) && takes_derivatives(ins.op.name())) {
             for (size_t i = 0; i < ins.args.size(); ++i)
                 if (!ins.writes(i) && !obj.symbols[ins.args[i]].type.is_string())
                     for (int g : flow.into(ins.args[i])) derivs.insert(obj.symbols[size_t(g)].name);
         }
+        if (!ins.op.control()) continue;
         if (ins.op == "illuminance") {
             obj.calls_lights = true;
             const Symbol& c = obj.symbols[ins.args[0]];

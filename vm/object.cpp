@@ -135,7 +135,7 @@ void write_symbol(std::string& out, size_t index, const Symbol& s) {
 }
 
 void write_instruction(std::string& out, size_t index, const Instruction& in, const ShaderObject& o) {
-    fmt::format_to(std::back_inserter(out), "  {} {}", index, in.op);
+    fmt::format_to(std::back_inserter(out), "  {} {}", index, in.op.name());
     std::string names;
     for (size_t a = 0; a < in.args.size(); ++a) {
         const char* mark = a < kMaxWrittenArgs && in.writes(a) ? "!" : "";

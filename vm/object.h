@@ -3,6 +3,8 @@
 // The text form is documented in docs/object-format.md.
 #pragma once
 
+#include "op.h"
+
 #include <sheen/typedesc.h>
 
 #include <array>
@@ -59,7 +61,7 @@ struct Symbol {
 // `loop` to the condition, body, step and end; functioncall, illuminance,
 // illuminate and solar to the end of their body.
 struct Instruction {
-    std::string op;
+    Op op;
     std::vector<int> args;
     uint32_t written = 0;
     std::array<int, 4> jump = {-1, -1, -1, -1};

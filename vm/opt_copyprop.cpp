@@ -11,7 +11,6 @@
 #include "code_edit.h"
 #include "optimize.h"
 
-#include <unordered_map>
 
 namespace sheen {
 
@@ -19,33 +18,51 @@ namespace {
 
 bool plain_value(const Symbol& s) { return s.type.arraylen == 0; }
 
-// After instruction pc, copies[a] == b when a holds b's value.
+// After instruction pc, source(a) == b when a holds b's value. Few copies
+// are live at once (a region's), so they are a list, with an index by
+// destination for the lookups that every operand makes.
 class CopyTable {
 public:
+    explicit CopyTable(size_t symbols) : source_(symbols, -1) {}
     int source(int sym) const {
-        auto it = copies_.find(sym);
-        return it == copies_.end() ? sym : it->second;
+        int s = size_t(sym) < source_.size() ? source_[size_t(sym)] : -1;
+        return s < 0 ? sym : s;
     }
     void written(int sym) {
-        copies_.erase(sym);
-        for (auto it = copies_.begin(); it != copies_.end();)
-            it = it->second == sym ? copies_.erase(it) : std::next(it);
+        for (size_t k = 0; k < live_.size();) {
+            int dst = live_[k];
+            if (dst == sym || source_[size_t(dst)] == sym) {
+                source_[size_t(dst)] = -1;
+                live_[k] = live_.back();
+                live_.pop_back();
+            } else {
+                ++k;
+            }
+        }
     }
-    void copy(int dst, int src) { copies_[dst] = src; }
-    void clear() { copies_.clear(); }
+    void copy(int dst, int src) {
+        if (size_t(dst) >= source_.size()) source_.resize(size_t(dst) + 1, -1);  // a symbol added by a fold
+        if (source_[size_t(dst)] < 0) live_.push_back(dst);
+        source_[size_t(dst)] = src;
+    }
+    void clear() {
+        for (int dst : live_) source_[size_t(dst)] = -1;
+        live_.clear();
+    }
 
 private:
-    std::unordered_map<int, int> copies_;
+    std::vector<int> source_;  // per symbol: the source of its copy, or -1
+    std::vector<int> live_;    // the symbols with a source
 };
 
 // Ops that compute each point's components from the same points' same
 // components, so that their result may be one of their inputs.
-bool elementwise(const std::string& op) {
+bool elementwise(Op op) {
     return op == "add" || op == "sub" || op == "mul" || op == "div" || op == "neg" || op == "madd";
 }
 
 bool is_copy(const ShaderObject& obj, const Instruction& ins) {
-    if (ins.op != "assign" || ins.args.size() != 2 || ins.written != 1u) return false;
+    if (ins.op != Op::assign() || ins.args.size() != 2 || ins.written != 1u) return false;
     const Symbol &d = obj.symbols[size_t(ins.args[0])], &s = obj.symbols[size_t(ins.args[1])];
     return d.type == s.type && plain_value(d) && plain_value(s) && ins.args[0] != ins.args[1];
 }
@@ -69,7 +86,7 @@ template <class Fold>
 bool forward_copies(ShaderObject& obj, Fold&& fold) {
     bool changed = false;
     std::vector<uint8_t> entry = entries(obj);
-    CopyTable table;
+    CopyTable table(obj.symbols.size());
     for (size_t pc = 0; pc < obj.code.size(); ++pc) {
         if (entry[pc]) table.clear();
         Instruction& ins = obj.code[pc];

@@ -35,7 +35,7 @@ bool eliminate_common_subexpressions(ShaderObject& obj) {
         if (start[pc]) available.clear();
         Instruction& ins = obj.code[pc];
         OpTraits traits = op_traits(obj, ins);
-        bool candidate = traits.repeatable && traits.whole_write && ins.op != "assign" &&
+        bool candidate = traits.repeatable && traits.whole_write && ins.op != Op::assign() &&
                          obj.symbols[size_t(ins.args[0])].type.arraylen == 0;
         if (candidate) {
             auto it = std::find_if(available.begin(), available.end(),
@@ -43,7 +43,7 @@ bool eliminate_common_subexpressions(ShaderObject& obj) {
             if (it != available.end() && it->symbol != ins.args[0] &&
                 !(obj.symbols[size_t(it->symbol)].storage == Storage::Varying &&
                   obj.symbols[size_t(ins.args[0])].storage == Storage::Uniform)) {
-                ins.op = "assign";
+                ins.op = Op::assign();
                 ins.args = {ins.args[0], it->symbol};
                 ins.written = 1u;
                 changed = true;

@@ -5,7 +5,7 @@
 #include "code_edit.h"
 #include "optimize.h"
 
-#include <unordered_map>
+#include <vector>
 
 namespace sheen {
 
@@ -48,23 +48,29 @@ bool remove_overwritten(ShaderObject& obj) {
     std::vector<uint8_t> start = region_starts(obj);
     CodeEdit edit(obj);
     bool changed = false;
-    std::unordered_map<int, size_t> pending;  // symbol -> its last whole write, not read since
+    // Per symbol: its last whole write in this region, not read since, or -1.
+    std::vector<int> pending(obj.symbols.size(), -1);
+    std::vector<int> set;  // the symbols with a pending write
     for (size_t pc = 0; pc < obj.code.size(); ++pc) {
-        if (start[pc]) pending.clear();
+        if (start[pc]) {
+            for (int sym : set) pending[size_t(sym)] = -1;
+            set.clear();
+        }
         const Instruction& ins = obj.code[pc];
         for (size_t i = 0; i < ins.args.size(); ++i)
-            if (reads_operand(ins, i)) pending.erase(ins.args[i]);
+            if (reads_operand(ins, i)) pending[size_t(ins.args[i])] = -1;
         OpTraits traits = op_traits(obj, ins);
         for (size_t i = 0; i < ins.args.size(); ++i)
-            if (ins.writes(i) && !(i == 0 && traits.whole_write)) pending.erase(ins.args[i]);
+            if (ins.writes(i) && !(i == 0 && traits.whole_write)) pending[size_t(ins.args[i])] = -1;
         if (!traits.whole_write || !traits.removable) continue;
         int sym = ins.args[0];
         if (observable(obj.symbols[size_t(sym)]) || obj.symbols[size_t(sym)].type.arraylen != 0) continue;
-        if (auto it = pending.find(sym); it != pending.end()) {
-            edit.remove(int(it->second));
+        if (pending[size_t(sym)] >= 0) {
+            edit.remove(pending[size_t(sym)]);
             changed = true;
         }
-        pending[sym] = pc;
+        pending[size_t(sym)] = int(pc);
+        set.push_back(sym);
     }
     edit.apply(obj);
     return changed;

@@ -52,7 +52,7 @@ bool evaluate(const ShaderObject& obj, const Instruction& ins, FrameQueries fram
               std::vector<std::pair<size_t, ConstValue>>& results) {
     std::vector<TypeDesc> types;
     for (int a : ins.args) types.push_back(obj.symbols[size_t(a)].type);
-    Kernel kernel = KernelTable::standard().find(ins.op, types);
+    Kernel kernel = KernelTable::standard().find(ins.op.name(), types);
     if (!kernel) return false;
     size_t n = ins.args.size();
     std::vector<std::vector<float>> floats(n);
@@ -101,7 +101,7 @@ bool evaluate(const ShaderObject& obj, const Instruction& ins, FrameQueries fram
 
 Instruction assignment(const Instruction& from, int dst, int src) {
     Instruction a;
-    a.op = "assign";
+    a.op = Op::assign();
     a.args = {dst, src};
     a.written = 1u;
     a.file = from.file;
@@ -118,9 +118,8 @@ bool all_inputs_constant(const ShaderObject& obj, const Instruction& ins) {
 // The instruction as assignments of constants, or false.
 bool fold_instruction(ShaderObject& obj, int pc, FrameQueries frame, CodeEdit& edit) {
     const Instruction& ins = obj.code[size_t(pc)];
-    if (ins.op == "assign") return false;
-    OpTraits traits = op_traits(obj, ins);
-    if (!(traits.foldable || (frame.host && frame_query(ins))) || !all_inputs_constant(obj, ins)) return false;
+    if (ins.op == Op::assign() || !all_inputs_constant(obj, ins)) return false;
+    if (!op_traits(obj, ins).foldable && !(frame.host && frame_query(ins))) return false;
     for (size_t i = 0; i < ins.args.size(); ++i)
         if (ins.writes(i) && obj.symbols[size_t(ins.args[i])].type.arraylen != 0) return false;
     std::vector<std::pair<size_t, ConstValue>> results;

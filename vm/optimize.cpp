@@ -3,6 +3,8 @@
 #include "code_edit.h"
 #include "needs.h"
 
+#include <functional>
+
 namespace sheen {
 
 namespace {
@@ -61,34 +63,43 @@ std::string OptimizeOptions::signature() const {
     return s;
 }
 
-void optimize(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
-    if (!o.any()) return;
-    // Folds and splits add symbols, about one per instruction at most: room
-    // for them at once, rather than moving every symbol as the table grows.
-    obj.symbols.reserve(obj.symbols.size() + 2 * obj.code.size() + 8);
+void unfuse(ShaderObject& obj) {
     split_temporaries(obj);
     split_multiply_adds(obj);
+}
+
+void optimize(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
+    if (!o.any()) return;
+    unfuse(obj);
+    optimize_unfused(obj, o, frame);
+}
+
+void optimize_unfused(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
+    if (!o.any()) return;
     // The passes feed each other (a fold makes a constant branch, a removed
-    // branch makes a copy local, ...): run them until none changes anything.
-    // Every pass only shrinks the code or moves it out of loops, so this ends;
-    // the bound is a guard.
-    for (int round = 0; round < 32; ++round) {
-        bool changed = false;
-        bool folding = o.const_fold || o.algebra;
-        if (folding && o.copy_prop) changed |= fold_and_propagate(obj, o.const_fold, o.algebra, frame);
-        else if (folding) changed |= fold_constants(obj, o.const_fold, o.algebra, frame);
-        else if (o.copy_prop) changed |= propagate_copies(obj);
-        if (o.branches) changed |= simplify_branches(obj);
-        if (o.cse) changed |= eliminate_common_subexpressions(obj);
-        if (o.dead_code) changed |= eliminate_dead_code(obj);
-        if (o.hoist) changed |= hoist_loop_invariants(obj);
-        if (o.uniform_demotion) changed |= demote_to_uniform(obj);
-        if (!changed) break;
-    }
+    // branch makes a copy local, ...): they run in turn, round and round,
+    // until every pass has run once since the last change. Every pass only
+    // shrinks the code or moves it out of loops, so this ends; the bound is
+    // a guard.
+    std::vector<std::function<bool()>> passes;
+    bool folding = o.const_fold || o.algebra;
+    if (folding && o.copy_prop)
+        passes.push_back([&] { return fold_and_propagate(obj, o.const_fold, o.algebra, frame); });
+    else if (folding)
+        passes.push_back([&] { return fold_constants(obj, o.const_fold, o.algebra, frame); });
+    else if (o.copy_prop)
+        passes.push_back([&] { return propagate_copies(obj); });
+    if (o.branches) passes.push_back([&] { return simplify_branches(obj); });
+    if (o.cse) passes.push_back([&] { return eliminate_common_subexpressions(obj); });
+    if (o.dead_code) passes.push_back([&] { return eliminate_dead_code(obj); });
+    if (o.hoist) passes.push_back([&] { return hoist_loop_invariants(obj); });
+    if (o.uniform_demotion) passes.push_back([&] { return demote_to_uniform(obj); });
+    size_t unchanged = 0;
+    for (size_t run = 0; unchanged < passes.size() && run < 32 * passes.size(); ++run)
+        unchanged = passes[run % passes.size()]() ? 0 : unchanged + 1;
     // Fusion and coalescing last: a madd hides a multiply from folding and
     // CSE, and coalesced temporaries are multiply written, which the other
-    // passes leave alone. Every run starts by undoing both (above), so that
-    // specialization optimizes slc's -O2 output as well as its -O0 output.
+    // passes leave alone.
     if (o.madd) fuse_multiply_adds(obj);
     if (o.coalesce) coalesce_temporaries(obj);
     compute_needs(obj);

@@ -47,6 +47,13 @@ struct FrameQueries {
 
 // Runs the passes to a fixed point, then recomputes the needs (compute_needs).
 void optimize(ShaderObject&, const OptimizeOptions&, FrameQueries frame = {});
+// The form the passes work on: optimize() first undoes multiply-add fusion
+// and temporary coalescing (each temporary written once again), so that it
+// optimizes slc's -O2 output as well as its -O0 output.
+void unfuse(ShaderObject&);
+// optimize() on code already unfused: specialization keeps the unfused form
+// of a master's code, to unfuse it once rather than once per specialization.
+void optimize_unfused(ShaderObject&, const OptimizeOptions&, FrameQueries frame = {});
 
 // The passes, for tests and for optimize(). Each returns whether it changed
 // the code. Passes keep the code valid: jumps, extents and init ranges stay

@@ -28,21 +28,22 @@ PreparedOp::Kind control_kind(const std::string& op) {
 
 ShaderMaster::ShaderMaster(ShaderObject object) : object_(std::move(object)) {
     const KernelTable& kernels = KernelTable::standard();
+    std::vector<TypeDesc> types;
     for (const Instruction& ins : object_.code) {
         PreparedOp op;
-        op.kind = control_kind(ins.op);
+        op.kind = ins.op.control() ? control_kind(ins.op.name()) : PreparedOp::Kind::Kernel;
         op.first_operand = int(operands_.size());
         op.operand_count = int(ins.args.size());
         op.jump = ins.jump;
         operands_.insert(operands_.end(), ins.args.begin(), ins.args.end());
         if (op.kind == PreparedOp::Kind::Kernel) {
-            std::vector<TypeDesc> types;
+            types.clear();
             for (size_t i = 0; i < ins.args.size(); ++i) {
                 const Symbol& s = object_.symbols[size_t(ins.args[i])];
                 types.push_back(s.type);
                 if (ins.writes(i) && s.storage == Storage::Varying) op.uniform = false;
             }
-            op.kernel = kernels.find(ins.op, types);
+            op.kernel = kernels.find(ins.op.name(), types);
             if (!op.kernel) op.kind = PreparedOp::Kind::Missing;
         }
         ops_.push_back(op);

@@ -62,6 +62,9 @@ public:
     std::shared_ptr<const ShaderMaster> specialized(const std::string& key,
                                                     const std::function<ShaderObject()>& make) const;
     size_t specializations() const;
+    // The code in the form the optimizer's passes take (see unfuse() in
+    // optimize.h), made once, at the first specialization. Thread-safe.
+    const ShaderObject& unfused() const;
 
 private:
     ShaderObject object_;
@@ -70,6 +73,8 @@ private:
     std::vector<uint8_t> cleared_;  // per symbol
     mutable std::mutex cache_mutex_;
     mutable std::map<std::string, std::shared_ptr<const ShaderMaster>> cache_;
+    mutable std::once_flag unfused_once_;
+    mutable ShaderObject unfused_;
 
     void find_cleared();
 };

@@ -6,6 +6,7 @@
 // values share one specialized master.
 #include "code_edit.h"
 #include "host.h"
+#include "optimize.h"
 #include "shader.h"
 
 #include <bit>
@@ -60,8 +61,8 @@ void append_frame_key(std::string& key, const ShaderObject& obj, FrameQueries fr
         const Symbol& name = obj.symbols[size_t(ins.args[1])];
         if (name.kind != SymbolKind::Const || name.value.strings.empty()) continue;
         HostValue v;
-        bool found = frame.host->query(ins.op, name.value.strings[0], v);
-        key += ins.op + '(' + name.value.strings[0] + ")=";
+        bool found = frame.host->query(ins.op.name(), name.value.strings[0], v);
+        key += ins.op.name() + '(' + name.value.strings[0] + ")=";
         if (found) append_key(key, -1, ConstValue{v.floats, v.strings});
         key += ';';
     }
@@ -83,14 +84,14 @@ void ShaderInstance::specialize(FrameQueries frame, const OptimizeOptions& optio
     append_frame_key(key, original, frame);
     key += "passes:" + options.signature();
     auto make = [&] {
-        ShaderObject obj = original;
+        ShaderObject obj = master_->unfused();
         for (auto& [symbol, value] : folded) {
             int k = constant_symbol(obj, obj.symbols[size_t(symbol)].type, value);
             for (Instruction& ins : obj.code)
                 for (size_t i = 0; i < ins.args.size(); ++i)
                     if (ins.args[i] == symbol && !ins.writes(i)) ins.args[i] = k;
         }
-        optimize(obj, options, frame);
+        optimize_unfused(obj, options, frame);
         return obj;
     };
     runnable_ = master_->specialized(key, make);
@@ -106,6 +107,14 @@ std::shared_ptr<const ShaderMaster> ShaderMaster::specialized(const std::string&
     auto made = std::make_shared<const ShaderMaster>(make());
     std::lock_guard<std::mutex> lock(cache_mutex_);
     return cache_.emplace(key, std::move(made)).first->second;
+}
+
+const ShaderObject& ShaderMaster::unfused() const {
+    std::call_once(unfused_once_, [this] {
+        unfused_ = object_;
+        unfuse(unfused_);
+    });
+    return unfused_;
 }
 
 size_t ShaderMaster::specializations() const {

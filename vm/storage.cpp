@@ -38,7 +38,10 @@ private:
         for (size_t pc = begin; pc < end;) {
             const Instruction& ins = obj_.code[pc];
             auto sub = [&](size_t b, size_t e, bool v) { changed |= mark(b, e, v); };
-            if (ins.op == "if") {
+            if (!ins.op.control()) {
+                changed |= mark_results(ins, varying_control);
+                ++pc;
+            } else if (ins.op == "if") {
                 bool v = varying_control || is_varying(ins.args[0]);
                 sub(pc + 1, size_t(ins.jump[0]), v);
                 sub(size_t(ins.jump[0]), size_t(ins.jump[1]), v);
@@ -57,17 +60,24 @@ private:
                 sub(pc + 1, stop, true);
                 pc = stop;
             } else {
-                bool v = varying_control;
-                for (size_t i = 0; i < ins.args.size() && !v; ++i)
-                    if (!ins.writes(i) && is_varying(ins.args[i])) v = true;
-                for (size_t i = 0; i < ins.args.size() && v; ++i) {
-                    Symbol& sym = obj_.symbols[size_t(ins.args[i])];
-                    if (ins.writes(i) && inferred_[size_t(ins.args[i])] && sym.storage == Storage::Uniform) {
-                        sym.storage = Storage::Varying;
-                        changed = true;
-                    }
-                }
-                ++pc;
+                ++pc;  // break, continue, return
+            }
+        }
+        return changed;
+    }
+
+    // An instruction that reads a varying value, or runs under varying
+    // control, makes its inferred results varying.
+    bool mark_results(const Instruction& ins, bool varying_control) {
+        bool v = varying_control;
+        for (size_t i = 0; i < ins.args.size() && !v; ++i)
+            if (!ins.writes(i) && is_varying(ins.args[i])) v = true;
+        bool changed = false;
+        for (size_t i = 0; i < ins.args.size() && v; ++i) {
+            Symbol& sym = obj_.symbols[size_t(ins.args[i])];
+            if (ins.writes(i) && inferred_[size_t(ins.args[i])] && sym.storage == Storage::Uniform) {
+                sym.storage = Storage::Varying;
+                changed = true;
             }
         }
         return changed;
