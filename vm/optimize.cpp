@@ -82,6 +82,7 @@ void optimize_unfused(ShaderObject& obj, const OptimizeOptions& o, FrameQueries 
     // shrinks the code or moves it out of loops, so this ends; the bound is
     // a guard.
     std::vector<std::function<bool()>> passes;
+    passes.reserve(6);
     bool folding = o.const_fold || o.algebra;
     if (folding && o.copy_prop)
         passes.push_back([&] { return fold_and_propagate(obj, o.const_fold, o.algebra, frame); });

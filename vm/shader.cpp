@@ -29,6 +29,7 @@ PreparedOp::Kind control_kind(const std::string& op) {
 ShaderMaster::ShaderMaster(ShaderObject object) : object_(std::move(object)) {
     const KernelTable& kernels = KernelTable::standard();
     std::vector<TypeDesc> types;
+    ops_.reserve(object_.code.size());
     for (const Instruction& ins : object_.code) {
         PreparedOp op;
         op.kind = ins.op.control() ? control_kind(ins.op.name()) : PreparedOp::Kind::Kernel;

@@ -9,6 +9,7 @@
 #include "optimize.h"
 #include "shader.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
@@ -73,6 +74,8 @@ void append_frame_key(std::string& key, const ShaderObject& obj, FrameQueries fr
 void ShaderInstance::specialize(FrameQueries frame, const OptimizeOptions& options) {
     const ShaderObject& original = master_->object();
     std::vector<std::pair<int, ConstValue>> folded;
+    folded.reserve(size_t(std::count_if(original.symbols.begin(), original.symbols.end(),
+                                        [](const Symbol& s) { return s.kind == SymbolKind::Param; })));
     std::string key;
     for (size_t i = 0; i < original.symbols.size(); ++i) {
         ConstValue scratch;
