@@ -54,8 +54,19 @@ struct Arg {
 
 // The shape of the grid being shaded, for kernels that look at neighbours.
 struct GridShape {
-    int nu = 1, nv = 1;     // nu * nv == npoints when the grid has topology
+    int nu = 1, nv = 1;     // points along u and v of the grid (of each tile)
     bool topology = false;  // false: a flat batch of points with no neighbours
+    // `tiles` independent nu x nv grids stored one after the other: no
+    // derivative reads across from one to the next. With topology, npoints()
+    // is the number of points shaded.
+    int tiles = 1;
+    // Derivative tiles (vm/derivative_tiles.h): each tile is one point of the
+    // host's flat batch, its first, and companions that only serve its
+    // derivatives. A companion prints nothing and reports no error of its own.
+    bool companions = false;
+
+    int npoints() const { return nu * nv * tiles; }
+    bool host_point(int i) const { return !companions || i % (nu * nv) == 0; }
 };
 
 struct KernelContext;
@@ -67,7 +78,8 @@ public:
     // Reports a run-time error at the instruction's source line; the points'
     // results are then whatever the kernel left (it must leave them defined).
     virtual void error(const KernelContext&, const std::string& message) = 0;
-    // printf's output, already formatted, once per active point in point order.
+    // printf's output, already formatted, once per active point in point order
+    // (on derivative tiles the executor runs printf for the host's points only).
     virtual void print(const std::string& text) = 0;
     // The matrix taking points from `from` to `to` (named coordinate systems:
     // "current", "world", "object", "shader", "camera", "screen", "raster",
@@ -105,6 +117,11 @@ struct KernelContext {
     Arg& arg(int i) const { return args[i]; }
     int npoints() const { return mask.npoints; }
     void error(const std::string& message) const { services->error(*this, message); }
+    // An error that only point i has (an array index out of range there):
+    // not reported when i is a companion point of a derivative tile.
+    void error_at(int i, const std::string& message) const {
+        if (grid.host_point(i)) error(message);
+    }
     void warning(const std::string& message) const { services->warning(*this, message); }
 };
 

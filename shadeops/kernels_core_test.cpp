@@ -100,6 +100,21 @@ TEST(CoreKernels, ArrayIndexOutOfRangeReportsAndGivesZero) {
     EXPECT_EQ(sv.errors.size(), 2u);
 }
 
+TEST(CoreKernels, ArrayIndexOutOfRangeAtADerivativeCompanionIsNotReported) {
+    // One 2 x 2 derivative tile (vm/derivative_tiles.h): only point 0 is the host's.
+    TestServices sv;
+    TestArg arr = TestArg::uniform(TypeDesc(BaseType::Float, 3), {5, 6, 7});
+    TestArg idx = TestArg::varying_floats({2, 3, -1, 9});
+    TestArg r = TestArg::result(F, true, 4);
+    GridShape tile{2, 2, true, 1, true};
+    run_kernel("aref", {&r, &arr, &idx}, sv, 4, nullptr, tile);
+    EXPECT_EQ(r.floats, (std::vector<float>{7, 0, 0, 0}));
+    EXPECT_TRUE(sv.errors.empty());
+    idx.floats[0] = 4;
+    run_kernel("aref", {&r, &arr, &idx}, sv, 4, nullptr, tile);
+    EXPECT_EQ(sv.errors, std::vector<std::string>{"array index 4 is out of range [0, 2]"});
+}
+
 TEST(CoreKernels, ConstructorsInColorSpaces) {
     TestServices sv;
     TestArg space = TestArg::uniform_string("hsv");

@@ -1,6 +1,7 @@
 // Derivative kernels: Du, Dv, Deriv, area, calculatenormal, filterwidth and
 // filterstep (§15.1 of RI 3.2, section 5.4 of the reference). Derivatives are
-// grid differences, second order everywhere (docs/derivatives.md has the
+// grid differences, second order along a direction of three points or more,
+// first order on the 2 x 2 tiles of a flat batch (docs/derivatives.md has the
 // stencils, the conventions and the measured accuracy).
 #include "kernel_table.h"
 
@@ -79,8 +80,8 @@ void apply(const Stencil& s, const float* x, double* out, int first, int count, 
     for (int j = 0; j < count; ++j) o[j] = wa * a[j] + wb * b[j] + wc * c[j];
 }
 
-// The change of x over one grid step at every point of an nu x nv grid.
-void step_differences(const float* x, GridShape g, Dir d, double* out) {
+// The change of x over one grid step at every point of one nu x nv grid.
+void grid_differences(const float* x, GridShape g, Dir d, double* out) {
     if (d == Dir::V) {
         for (int iv = 0; iv < g.nv; ++iv) apply(stencil_at(iv, g.nv), x, out, iv * g.nu, g.nu, g.nu);
         return;
@@ -92,12 +93,19 @@ void step_differences(const float* x, GridShape g, Dir d, double* out) {
     }
 }
 
+// The same over every tile of the grid, each on its own: no stencil reads
+// across from one tile to the next.
+void step_differences(const float* x, GridShape g, Dir d, double* out) {
+    size_t size = size_t(g.nu) * size_t(g.nv);
+    for (size_t t = 0; t < size_t(g.tiles); ++t) grid_differences(x + t * size, g, d, out + t * size);
+}
+
 // Derivatives of operands on the grid of one kernel call, and du and dv.
 class Derivatives {
 public:
     explicit Derivatives(const KernelContext& ctx)
         : ctx_(ctx),
-          topology_(ctx.grid.topology && ctx.grid.nu * ctx.grid.nv == ctx.npoints()),
+          topology_(ctx.grid.topology && ctx.grid.npoints() == ctx.npoints()),
           du_(spacing("du", ctx.grid.nu)),
           dv_(spacing("dv", ctx.grid.nv)) {}
 
@@ -125,7 +133,8 @@ public:
 
 private:
     // The host's du or dv, else the spacing of parameters running over [0, 1]
-    // (1 for a single point). A spacing of inf or NaN counts as 0: no derivative.
+    // across a grid (a tile; 1 for a single point). A spacing of inf or NaN
+    // counts as 0: no derivative.
     std::vector<double> spacing(const char* name, int n) const {
         std::vector<double> h(size_t(ctx_.npoints()), n > 1 ? 1.0 / (n - 1) : 1.0);
         if (const Arg* a = ctx_.services->global(name)) {

@@ -127,6 +127,19 @@ TEST(DerivativeKernels, UniformOperandFlatBatchAndZeroSpacingGiveZero) {
     }
 }
 
+TEST(DerivativeKernels, TilesAreIndependentTwoByTwoGrids) {
+    // Three 2 x 2 tiles stored one after the other, as a flat batch's
+    // derivative tiles are: each takes the n = 2 stencil over its own points.
+    TestServices s;
+    Spacing h(s, 0.5f, 0.25f);
+    TestArg x = TestArg::varying_floats({0, 1, 2, 3, 10, 10, 11, 11, -1, 5, -1, 5});
+    GridShape tiles{2, 2, true, 3, true};
+    EXPECT_EQ(run1("Du", x, s, tiles, 12), (std::vector<float>{2, 2, 2, 2, 0, 0, 0, 0, 12, 12, 12, 12}));
+    EXPECT_EQ(run1("Dv", x, s, tiles, 12), (std::vector<float>{8, 8, 8, 8, 4, 4, 4, 4, 0, 0, 0, 0}));
+    tiles.tiles = 2;  // 8 points described, 12 shaded: no topology to trust
+    EXPECT_EQ(run1("Du", x, s, tiles, 12), std::vector<float>(12, 0.f));
+}
+
 TEST(DerivativeKernels, ExtremeValues) {
     TestServices s;
     Spacing h(s, 1.f, 1.f);

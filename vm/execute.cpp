@@ -18,7 +18,12 @@ int floats_per_element(TypeDesc t) { return t.base == BaseType::String ? 0 : t.c
 }  // namespace
 
 Execution::Execution(const ShaderInstance& instance, ShadingHost& host, ShadingOptions options)
-    : instance_(instance), master_(instance.runnable()), object_(master_.object()), host_(host), options_(options) {}
+    : instance_(instance),
+      master_(instance.runnable()),
+      object_(master_.object()),
+      host_(host),
+      options_(options),
+      tiles_(object_) {}
 
 // ---- storage ----------------------------------------------------------------------
 
@@ -141,10 +146,11 @@ void Execution::bind_param(int symbol) {
         } else if (!v->varying) {
             broadcast(a, v->floats.data());
         } else {
-            if (v->npoints != npoints_)
+            int host_points = npoints_ / tiles_.points_per_host_point();
+            if (v->npoints != host_points)
                 throw UsageError(fmt::format("parameter '{}' has values for {} points, the grid has {}", s.name,
-                                             v->npoints, npoints_));
-            std::copy(v->floats.begin(), v->floats.end(), a.f);
+                                             v->npoints, host_points));
+            tiles_.spread(v->floats, a.f);
         }
         return;
     }
@@ -187,7 +193,8 @@ void Execution::bind_param(int symbol) {
 
 // ---- running ----------------------------------------------------------------------
 
-bool Execution::run(const Grid& grid) {
+bool Execution::run(const Grid& host_grid) {
+    const Grid& grid = tiles_.grid_to_shade(host_grid);
     grid_ = &grid;
     if (grid.npoints() != npoints_ || symbols_.empty()) {
         npoints_ = grid.npoints();
@@ -217,6 +224,7 @@ bool Execution::run(const Grid& grid) {
         if (s.kind == SymbolKind::Param && s.has_init_code() && !instance_.bound(int(i))) run_block(s.init_begin, s.init_end);
     }
     run_block(object_.main_begin, int(object_.code.size()));
+    if (tiles_.tiled()) tiles_.gather(symbols_);
     return errors_ == 0;
 }
 
@@ -292,7 +300,7 @@ void Execution::run_kernel(int pc) {
     KernelContext ctx;
     ctx.args = args;
     ctx.nargs = op.operand_count;
-    ctx.mask = mask_of(current());
+    ctx.mask = tiles_.mask(pc, mask_of(current()));
     ctx.grid = shape_;
     ctx.math = options_.math;
     ctx.services = this;
@@ -386,7 +394,8 @@ void Execution::run_light_block(int pc) {
     const PreparedOp& op = master_.ops()[size_t(pc)];
     const Instruction& ins = object_.code[size_t(pc)];
     bool illuminate = op.kind == PreparedOp::Kind::Illuminate;
-    const Arg* L = value("L");
+    int l = find_symbol("L");
+    const Arg* L = l < 0 ? nullptr : &symbols_[size_t(l)];
     const Arg* Ps = global("Ps");
     const Arg* pos = illuminate ? &symbols_[size_t(ins.args[0])] : nullptr;
     size_t axis_arg = illuminate ? 1 : 0;
@@ -445,7 +454,8 @@ void Execution::check_nan(const Instruction& ins, const Arg* args) {
         for (int e = 0; e < a.elements; ++e)
             for (int c = 0; c < a.comps; ++c)
                 for (int i = 0; i < a.npoints; ++i) {
-                    if (a.varying && !cur.bits[size_t(i)]) continue;
+                    // A derivative tile's companion reports nothing of its own.
+                    if (a.varying && (!cur.bits[size_t(i)] || !shape_.host_point(i))) continue;
                     float v = a.plane(c, e)[i];
                     if (std::isfinite(v)) continue;
                     runtime_error(ins, fmt::format("'{}' produced {} in '{}' (debugnan)", ins.op,
@@ -472,7 +482,7 @@ void Execution::check_initialized(const Instruction& ins, int pc) {
             continue;
         }
         for (int i = 0; i < npoints_; ++i)
-            if (cur.bits[size_t(i)] && !flags[size_t(varying ? i : 0)]) {
+            if (cur.bits[size_t(i)] && shape_.host_point(i) && !flags[size_t(varying ? i : 0)]) {
                 runtime_error(ins, fmt::format("'{}' is read before it is assigned",
                                                object_.symbols[size_t(sym)].name));
                 std::fill(flags.begin(), flags.end(), 1);  // once per variable
@@ -535,12 +545,17 @@ bool Execution::query(std::string_view kind, ustring name, TypeDesc type, float*
     return host_.query(std::string(kind), *name, v) && store_host_value(v, type, floats, strings);
 }
 
-const Arg* Execution::value(std::string_view name) const {
+int Execution::find_symbol(std::string_view name) const {
     for (size_t i = 0; i < object_.symbols.size(); ++i) {
         const Symbol& s = object_.symbols[i];
-        if ((s.kind == SymbolKind::Global || s.kind == SymbolKind::Param) && s.name == name) return &symbols_[i];
+        if ((s.kind == SymbolKind::Global || s.kind == SymbolKind::Param) && s.name == name) return int(i);
     }
-    return nullptr;
+    return -1;
+}
+
+const Arg* Execution::value(std::string_view name) const {
+    int i = find_symbol(name);
+    return i < 0 ? nullptr : &results()[size_t(i)];
 }
 
 }  // namespace sheen

@@ -2,6 +2,7 @@
 // kernel call per instruction, varying control flow under run masks.
 #pragma once
 
+#include "derivative_tiles.h"
 #include "grid.h"
 #include "host.h"
 #include "shader.h"
@@ -36,13 +37,16 @@ public:
 
     // Shades the grid. Run-time errors go to the host with their source line;
     // returns false if there were any. The other points' results stay intact.
+    // A flat batch with dPdu and dPdv (or other rates) is shaded as derivative
+    // tiles when the code takes derivatives (derivative_tiles.h).
     bool run(const Grid& grid);
 
     // The value of a global or parameter after run() (Ci, Oi, P, N, output
     // parameters, ...), or null when the shader has no such variable.
     const Arg* value(std::string_view name) const;
-    // Any symbol's value after run(), by index.
-    const Arg& symbol(int index) const { return symbols_[size_t(index)]; }
+    // Any symbol's value after run(), by index. Either has a value per point
+    // of the host's grid, tiles or not.
+    const Arg& symbol(int index) const { return results()[size_t(index)]; }
     const ExecutionStats& stats() const { return stats_; }
 
 private:
@@ -62,6 +66,7 @@ private:
     ShadingHost& host_;
     ShadingOptions options_;
     ExecutionStats stats_;
+    DerivativeTiles tiles_;
 
     int npoints_ = 0;
     GridShape shape_;
@@ -83,6 +88,9 @@ private:
     std::set<std::pair<const Instruction*, std::string>> reported_;  // errors, once per run
     uint32_t random_state_ = 0x9e3779b9u;
 
+    // What the host reads after a run: the batch's points when it ran on tiles.
+    const std::vector<Arg>& results() const { return tiles_.tiled() ? tiles_.host_symbols() : symbols_; }
+    int find_symbol(std::string_view name) const;  // a global or parameter, or -1
     void allocate();
     void bind_inputs();
     void bind_param(int symbol);

@@ -68,6 +68,23 @@ void Grid::set_varying(std::string_view name, std::vector<float> planes) {
     bindings_[std::string(name)] = Binding{true, std::move(planes)};
 }
 
+void Grid::set_rates(std::string_view name, std::vector<float> d_du, std::vector<float> d_dv) {
+    if (shape_.topology)
+        throw UsageError(fmt::format("'{}': a grid with topology takes derivatives from neighbours, not rates", name));
+    if (name == "P" || name == "u" || name == "v")
+        throw UsageError(fmt::format("'{}' has its rates already: P moves by dPdu and dPdv, u and v by 1", name));
+    size_t n = size_t(npoints());
+    if (d_du.empty() || d_du.size() % n != 0 || d_dv.size() != d_du.size())
+        throw UsageError(fmt::format("'{}': rates of {} and {} values are not equal whole planes of {} points", name,
+                                     d_du.size(), d_dv.size(), n));
+    rates_[std::string(name)] = Rates{std::move(d_du), std::move(d_dv)};
+}
+
+const Grid::Rates* Grid::find_rates(std::string_view name) const {
+    auto it = rates_.find(name);
+    return it == rates_.end() ? nullptr : &it->second;
+}
+
 const Grid::Binding* Grid::find(std::string_view name) const {
     auto it = bindings_.find(name);
     return it == bindings_.end() ? nullptr : &it->second;

@@ -1,7 +1,9 @@
 // The points one call shades: a REYES grid of nu x nv points (u varying
 // fastest), or a flat batch with no neighbours. The host binds the values of
 // the predefined variables the shader reads (ShaderObject::globals_read)
-// by name: one value for every point (uniform) or one per point.
+// by name: one value for every point (uniform) or one per point. On a flat
+// batch, dPdu and dPdv (and set_rates) say how each point moves along u and
+// v, which gives it derivatives (vm/derivative_tiles.h).
 #pragma once
 
 #include "kernel.h"
@@ -25,7 +27,7 @@ public:
     // E = 0, time = dtime = 0, ncomps = 3, alpha = 1; Ci, Oi, Cl, Ol, L = 0.
     static Grid unit_square(int nu, int nv);
 
-    int npoints() const { return shape_.nu * shape_.nv; }
+    int npoints() const { return shape_.npoints(); }
     const GridShape& shape() const { return shape_; }
 
     // Binds a global to one value for every point (its components).
@@ -35,15 +37,33 @@ public:
     // multiple of npoints.
     void set_varying(std::string_view name, std::vector<float> planes);
 
+    // On a flat batch: how a bound global changes along u and v at each
+    // point, d/du and d/dv as component planes (as set_varying), so that its
+    // derivatives are these rates. P's rates are dPdu and dPdv, u's are
+    // (1, 0) and v's (0, 1); any other global without rates keeps its value
+    // over the point's footprint (derivative 0). Throws UsageError on a grid
+    // with topology (its neighbours give the derivatives), for P, u or v, and
+    // unless both are the same whole number of planes of npoints.
+    void set_rates(std::string_view name, std::vector<float> d_du, std::vector<float> d_dv);
+
     struct Binding {
         bool varying = false;
         std::vector<float> values;
     };
     const Binding* find(std::string_view name) const;
 
+    struct Rates {
+        std::vector<float> d_du, d_dv;
+    };
+    const Rates* find_rates(std::string_view name) const;
+
 private:
     GridShape shape_;
     std::map<std::string, Binding, std::less<>> bindings_;
+    std::map<std::string, Rates, std::less<>> rates_;
+
+    // Builds the tiles of a batch from its bindings and rates (derivative_tiles.h).
+    friend class DerivativeTiles;
 };
 
 }  // namespace sheen
