@@ -132,13 +132,11 @@ const Grid& DerivativeTiles::grid_to_shade(const Grid& grid) {
 
 void DerivativeTiles::scan() {
     scanned_ = true;
-    const BuiltinRegistry& registry = BuiltinRegistry::standard();
     side_effects_.assign(object_.code.size(), 0);
     for (size_t pc = 0; pc < object_.code.size(); ++pc) {
-        const Builtin* b = registry.find(object_.code[pc].op);
-        if (!b) continue;
-        derivatives_ = derivatives_ || b->any_has(kNeedsDerivatives);
-        side_effects_[pc] = b->any_has(kSideEffects);
+        uint32_t flags = object_.code[pc].op.builtin_flags();
+        derivatives_ = derivatives_ || (flags & kNeedsDerivatives);
+        side_effects_[pc] = (flags & kSideEffects) != 0;
     }
 }
 
