@@ -27,16 +27,17 @@ int construct_end(const Instruction&);
 std::vector<uint8_t> region_starts(const ShaderObject&);
 
 // What an op may do besides writing its results.
+// Bit-fields: the struct is then built in a register, not byte by byte in
+// memory and read back whole (a store-forwarding stall on every call).
 struct OpTraits {
-    bool control = false;
-    bool removable = false;     // no effect but its results: dead when they are
-    bool foldable = false;      // with constant inputs, its results are constants known now
-    bool repeatable = false;    // the same inputs give the same results (CSE)
-    bool whole_write = false;   // writes all of argument 0 and nothing else
-    bool hoistable = false;     // may run where it was not asked for (no errors, no host)
+    bool control : 1 = false;
+    bool removable : 1 = false;    // no effect but its results: dead when they are
+    bool foldable : 1 = false;     // with constant inputs, its results are constants known now
+    bool repeatable : 1 = false;   // the same inputs give the same results (CSE)
+    bool whole_write : 1 = false;  // writes all of argument 0 and nothing else
+    bool hoistable : 1 = false;    // may run where it was not asked for (no errors, no host)
 };
-// Inline: the passes ask it of every instruction, and a call returning the
-// struct through memory costs more than the few tests it makes.
+// Inline: the passes ask it of every instruction, many times a pass.
 inline OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
     OpTraits t;
     if (is_control(ins.op)) {
