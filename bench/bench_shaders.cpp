@@ -1,10 +1,12 @@
 // sheen_bench: the interpreter against hand-written C++ on the benchmark
-// shaders (docs/benchmarks.md). For each shader and grid size, three
+// shaders (docs/benchmarks.md). For each shader and grid size, four
 // benchmarks run side by side: the interpreted shader (Execution::run on a
-// Grid::unit_square), the per-operation native version and the fused native
-// version (native_kernels.h) over the same SoA planes. After the runs a table
-// gives ns per point (medians when --benchmark_repetitions > 1) and the ratios.
-// The uniform-work shader reports ns per grid.
+// Grid::unit_square) in strips and in one pass (strip_points = 0), the
+// per-operation native version and the fused native version
+// (native_kernels.h) over the same SoA planes. After the runs a table gives
+// ns per point (medians when --benchmark_repetitions > 1) and the ratios.
+// The uniform-work shader reports ns per grid. --strip_points=N sets the
+// strip size of the "interp" runs (default: ShadingOptions').
 #include "execute.h"
 #include "grid.h"
 #include "native_kernels.h"
@@ -107,12 +109,12 @@ double max_difference(const Arg& ci, const std::vector<float>& native, int n) {
 
 // The instances are specialized, as a renderer's are once bound: the native
 // versions have the default parameter values as constants too.
-void interpreted(benchmark::State& state, std::string object, Size size) {
+void interpreted(benchmark::State& state, std::string object, Size size, ShadingOptions options) {
     ShaderInstance instance(load(object));
     instance.specialize();
     Grid grid = make_grid(size);
     QuietHost host;
-    Execution exec(instance, host);
+    Execution exec(instance, host, options);
     if (!exec.run(grid)) state.SkipWithError("run-time error");
     for (auto _ : state) {
         exec.run(grid);
@@ -164,26 +166,26 @@ void print_table(const TableReporter& rep) {
         auto it = rep.ns.find(name);
         return it == rep.ns.end() ? NAN : it->second;
     };
-    std::printf("\nns per point (medians when repeated); ratios: interpreted / native\n");
-    std::printf("%-8s %9s %10s %10s %10s %10s %10s\n", "shader", "points", "interp", "per-op", "fused", "int/perop",
-                "int/fused");
+    std::printf("\nns per point (medians when repeated); ratios: interpreted (in strips) / native\n");
+    std::printf("%-8s %9s %10s %10s %10s %10s %10s %10s\n", "shader", "points", "interp", "no-strips", "per-op",
+                "fused", "int/perop", "int/fused");
     for (const ShaderCase& sc : kCases)
         for (Size s : kSizes) {
             double n = s.n();
-            double in = get(bench_name(sc.name, "interp", s)) / n, po = get(bench_name(sc.name, "perop", s)) / n,
-                   fu = get(bench_name(sc.name, "fused", s)) / n;
-            std::printf("%-8s %9d %10.2f %10.2f %10.2f %10.2f %10.2f\n", sc.name.c_str(), s.n(), in, po, fu, in / po,
-                        in / fu);
+            double in = get(bench_name(sc.name, "interp", s)) / n, whole = get(bench_name(sc.name, "nostrip", s)) / n,
+                   po = get(bench_name(sc.name, "perop", s)) / n, fu = get(bench_name(sc.name, "fused", s)) / n;
+            std::printf("%-8s %9d %10.2f %10.2f %10.2f %10.2f %10.2f %10.2f\n", sc.name.c_str(), s.n(), in, whole, po,
+                        fu, in / po, in / fu);
         }
     std::printf("\nuniform-work shader: ns per grid (must not grow with the grid)\n");
     for (Size s : kSizes) {
         double in = get(bench_name("uniform", "interp", s));
         std::printf("%-8s %9d %10.1f ns/grid %10.3f ns/point\n", "uniform", s.n(), in, in / s.n());
     }
-    std::printf("\nnull shader (Oi = 1; Ci = color(u, v, 0)): ns per point\n");
+    std::printf("\nnull shader (Oi = 1; Ci = color(u, v, 0)): ns per point, in strips and in one pass\n");
     for (Size s : kSizes) {
-        double in = get(bench_name("null", "interp", s));
-        std::printf("%-8s %9d %10.2f\n", "null", s.n(), in / s.n());
+        double in = get(bench_name("null", "interp", s)), whole = get(bench_name("null", "nostrip", s));
+        std::printf("%-8s %9d %10.2f %10.2f\n", "null", s.n(), in / s.n(), whole / s.n());
     }
 }
 
@@ -214,24 +216,45 @@ void check_outputs() {
                     : __builtin_cpu_supports("avx2") ? "AVX2" : "SSE2");
 }
 
+// Takes --strip_points=N out of the arguments, for Google Benchmark not to see it.
+ShadingOptions strip_options(int& argc, char** argv) {
+    ShadingOptions options;
+    const std::string flag = "--strip_points=";
+    int kept = 1;
+    for (int i = 1; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (arg.rfind(flag, 0) == 0) options.strip_points = std::stoi(arg.substr(flag.size()));
+        else argv[kept++] = argv[i];
+    }
+    argc = kept;
+    return options;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+    ShadingOptions strips = strip_options(argc, argv), whole = strips;
+    whole.strip_points = 0;
+    std::printf("strip_points: %d\n", strips.strip_points);
+    auto interp = [](const std::string& name, const char* kind, const std::string& object, Size s,
+                     const ShadingOptions& options) {
+        benchmark::RegisterBenchmark(bench_name(name, kind, s).c_str(), interpreted, object, s, options)
+            ->Unit(benchmark::kNanosecond);
+    };
     for (const ShaderCase& sc : kCases)
         for (Size s : kSizes) {
-            benchmark::RegisterBenchmark(bench_name(sc.name, "interp", s).c_str(), interpreted, sc.object, s)
-                ->Unit(benchmark::kNanosecond);
+            interp(sc.name, "interp", sc.object, s, strips);
+            interp(sc.name, "nostrip", sc.object, s, whole);
             benchmark::RegisterBenchmark(bench_name(sc.name, "perop", s).c_str(), native, &sc, false, s)
                 ->Unit(benchmark::kNanosecond);
             benchmark::RegisterBenchmark(bench_name(sc.name, "fused", s).c_str(), native, &sc, true, s)
                 ->Unit(benchmark::kNanosecond);
         }
-    for (Size s : kSizes)
-        benchmark::RegisterBenchmark(bench_name("uniform", "interp", s).c_str(), interpreted, std::string("bench_uniform"), s)
-            ->Unit(benchmark::kNanosecond);
-    for (Size s : kSizes)
-        benchmark::RegisterBenchmark(bench_name("null", "interp", s).c_str(), interpreted, std::string("bench_null"), s)
-            ->Unit(benchmark::kNanosecond);
+    for (Size s : kSizes) interp("uniform", "interp", "bench_uniform", s, strips);
+    for (Size s : kSizes) {
+        interp("null", "interp", "bench_null", s, strips);
+        interp("null", "nostrip", "bench_null", s, whole);
+    }
 
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

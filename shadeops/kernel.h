@@ -36,7 +36,10 @@ struct Mask {
 // One operand as a kernel sees it. Float-based values are stored as planes,
 // one per component: component c of array element e of point i is at
 // f[(e * comps + c) * npoints + i] when varying and at f[e * comps + c] when
-// uniform. Strings likewise, one ustring per element (and point).
+// uniform. Strings likewise, one ustring per element (and point). A kernel
+// runs for the context's npoints() points, which may be fewer than an
+// operand's npoints: a strip's view of a whole grid's planes starts at the
+// strip's first point and keeps the grid's stride.
 struct Arg {
     TypeDesc type;
     bool varying = false;

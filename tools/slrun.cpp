@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
     app.add_option("--math", math, "math mode: precise or fast")->check(CLI::IsMember({"precise", "fast"}));
     app.add_flag("--debugnan", debugnan, "report the first instruction that produces a NaN or an infinity");
     app.add_flag("--check-uninitialized", check_uninit, "report reads of unassigned variables");
-    app.add_option("--budget", budget, "instructions per grid before a run is stopped as runaway");
+    app.add_option("--budget", budget, "instructions per grid (or strip of it) before a run is stopped as runaway");
     app.add_flag("--no-specialize", no_specialize, "run the code as compiled, without folding the parameters' values");
     app.add_flag("--needs", needs, "print what the code that runs needs (after specialization), as sltell --json does");
     app.set_version_flag("--version", fmt::format("slrun (Sheen) {}", SHEEN_VERSION_STRING));

@@ -132,6 +132,8 @@ OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
     // Strings name spaces, patterns and formats, which can fail at run time;
     // aref fails out of range.
     t.hoistable = t.foldable && !has_string && ins.op != "aref" && !partial_write(ins.op);
+    t.pointwise = !(flags & (kNeedsDerivatives | kCallsLights | kIlluminanceOnly | kTracesRays | kSideEffects |
+                             kNotConstant));
     return t;
 }
 

@@ -32,6 +32,10 @@ struct OpTraits {
     bool repeatable = false;    // the same inputs give the same results (CSE)
     bool whole_write = false;   // writes all of argument 0 and nothing else
     bool hoistable = false;     // may run where it was not asked for (no errors, no host)
+    // Reads no other point (no derivatives), runs no lights or rays, and has
+    // no effect whose order shows (printf, bake, random numbers): running it
+    // over a grid's points in several parts gives the same results.
+    bool pointwise = false;
 };
 OpTraits op_traits(const ShaderObject&, const Instruction&);
 

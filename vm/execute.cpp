@@ -1,5 +1,6 @@
 #include "execute.h"
 
+#include "code_edit.h"
 #include "kernel_table.h"
 #include "matrix_math.h"
 
@@ -15,46 +16,102 @@ namespace {
 
 int floats_per_element(TypeDesc t) { return t.base == BaseType::String ? 0 : t.components(); }
 
+// The strip size for this code and these options, or 0 (see Execution in
+// execute.h): uniform instructions run again in every strip, so strips pay
+// only where the varying ones outnumber them.
+int strip_size(const ShaderMaster& master, const ShadingOptions& options) {
+    if (options.strip_points <= 0 || options.debug_nan || options.check_uninitialized || !master.strip_safe())
+        return 0;
+    int uniform = 0, varying = 0;
+    for (const PreparedOp& op : master.ops())
+        if (op.kind == PreparedOp::Kind::Kernel) ++(op.uniform ? uniform : varying);
+    return varying > uniform ? options.strip_points : 0;
+}
+
+// Copies `count` points of each of `planes` planes from src to dst, whose
+// planes are `src_stride` and `dst_stride` apart.
+template <class T>
+void copy_planes(const T* src, size_t src_stride, T* dst, size_t dst_stride, size_t count, size_t planes) {
+    for (size_t p = 0; p < planes; ++p) std::copy_n(src + p * src_stride, count, dst + p * dst_stride);
+}
+
+// The planes of a symbol's value: one per component of every element (per
+// element for strings).
+size_t planes(const Arg& a) { return size_t(a.elements) * size_t(a.type.base == BaseType::String ? 1 : a.comps); }
+
 }  // namespace
 
 Execution::Execution(const ShaderInstance& instance, ShadingHost& host, ShadingOptions options)
-    : instance_(instance), master_(instance.runnable()), object_(master_.object()), host_(host), options_(options) {}
-
-// ---- storage ----------------------------------------------------------------------
-
-void Execution::allocate() {
-    size_t nf = 0, ns = 0;
-    symbols_.assign(object_.symbols.size(), Arg{});
+    : instance_(instance), master_(instance.runnable()), object_(master_.object()), host_(host), options_(options),
+      strip_points_(strip_size(master_, options_)) {
     // A symbol no instruction names (the optimizer leaves some behind, and
     // keeps the table's numbering for the instance's parameters) gets one
     // value rather than a plane per component.
     std::vector<uint8_t> named(object_.symbols.size(), 0);
     for (int sym : master_.operands()) named[size_t(sym)] = 1;
+    symbols_.assign(object_.symbols.size(), Arg{});
     for (size_t i = 0; i < object_.symbols.size(); ++i) {
         const Symbol& s = object_.symbols[i];
         Arg& a = symbols_[i];
         a.type = s.type;
-        a.varying = s.storage == Storage::Varying &&
-                    (named[i] || s.kind == SymbolKind::Param || s.kind == SymbolKind::Global);
+        a.varying = s.storage == Storage::Varying && (named[i] || observable(s));
         a.comps = floats_per_element(s.type);
         a.elements = std::max(1, s.type.arraylen);
+        if (a.varying && observable(s)) grid_symbols_.push_back(int(i));
+    }
+    const std::vector<int>& operands = master_.operands();
+    for (size_t k = 0; k < operands.size(); ++k)
+        if (in_grid(operands[k])) window_operands_.emplace_back(int(k), operands[k]);
+}
+
+// ---- storage ----------------------------------------------------------------------
+
+bool Execution::in_grid(int symbol) const {
+    return std::binary_search(grid_symbols_.begin(), grid_symbols_.end(), symbol);
+}
+
+// The whole-grid planes of the varying globals and parameters.
+void Execution::lay_out_grid(int points) {
+    grid_points_ = points;
+    size_t nf = 0, ns = 0;
+    for (int i : grid_symbols_) {
+        const Arg& a = symbols_[size_t(i)];
+        (a.type.base == BaseType::String ? ns : nf) += planes(a);
+    }
+    grid_floats_.assign(nf * size_t(points), 0.f);
+    grid_strings_.assign(ns * size_t(points), intern(""));
+    grid_planes_.clear();
+    nf = ns = 0;
+    for (int i : grid_symbols_) {
+        Arg a = symbols_[size_t(i)];
+        a.npoints = points;
+        size_t n = planes(a) * size_t(points);
+        if (a.type.base == BaseType::String) a.s = grid_strings_.data() + ns, ns += n;
+        else a.f = grid_floats_.data() + nf, nf += n;
+        grid_planes_.push_back(a);
+        symbols_[size_t(i)] = a;
+    }
+}
+
+// The storage of every other symbol for `npoints_` points (a grid's or a
+// strip's): a plane per component when varying, one value when uniform.
+void Execution::lay_out() {
+    size_t nf = 0, ns = 0;
+    for (size_t i = 0; i < symbols_.size(); ++i) {
+        Arg& a = symbols_[i];
+        if (in_grid(int(i))) continue;
         a.npoints = a.varying ? npoints_ : 1;
-        size_t n = size_t(a.elements) * size_t(a.npoints);
-        if (s.type.base == BaseType::String) ns += n;
-        else nf += n * size_t(a.comps);
+        (a.type.base == BaseType::String ? ns : nf) += planes(a) * size_t(a.npoints);
     }
     floats_.assign(nf, 0.f);
     strings_.assign(ns, intern(""));
     nf = ns = 0;
-    for (Arg& a : symbols_) {
-        size_t n = size_t(a.elements) * size_t(a.npoints);
-        if (a.type.base == BaseType::String) {
-            a.s = strings_.data() + ns;
-            ns += n;
-        } else {
-            a.f = floats_.data() + nf;
-            nf += n * size_t(a.comps);
-        }
+    for (size_t i = 0; i < symbols_.size(); ++i) {
+        Arg& a = symbols_[i];
+        if (in_grid(int(i))) continue;
+        size_t n = planes(a) * size_t(a.npoints);
+        if (a.type.base == BaseType::String) a.s = strings_.data() + ns, ns += n;
+        else a.f = floats_.data() + nf, nf += n;
     }
     // The storage each run resets: every symbol but the varying ones whose
     // first use writes them whole (ShaderMaster::cleared_each_run), merged
@@ -63,7 +120,7 @@ void Execution::allocate() {
     cleared_ranges_.clear();
     for (size_t i = 0; i < object_.symbols.size(); ++i) {
         const Arg& a = symbols_[i];
-        if (a.type.base == BaseType::String || !master_.cleared_each_run(int(i))) continue;
+        if (a.type.base == BaseType::String || !master_.cleared_each_run(int(i)) || in_grid(int(i))) continue;
         // Constants, parameters and bound globals get their whole value in
         // bind_inputs (an unbound global is zeroed there).
         const Symbol& sym = object_.symbols[i];
@@ -71,7 +128,7 @@ void Execution::allocate() {
             (sym.kind == SymbolKind::Param && !sym.has_init_code()))
             continue;
         size_t begin = size_t(a.f - floats_.data());
-        size_t end = begin + size_t(a.elements) * size_t(a.npoints) * size_t(a.comps);
+        size_t end = begin + planes(a) * size_t(a.npoints);
         if (begin == end) continue;
         if (!cleared_ranges_.empty() && cleared_ranges_.back().second == begin) cleared_ranges_.back().second = end;
         else cleared_ranges_.emplace_back(begin, end);
@@ -84,10 +141,40 @@ void Execution::allocate() {
     }
 }
 
-// Copies one value (comps floats per element) into every point of `a`.
-static void broadcast(const Arg& a, const float* value) {
+// Points the varying globals and parameters, and the operands that name
+// them, at their points from `first` on: a window into the whole grid's
+// planes, which kernels run over for npoints_ points (Arg::npoints stays the
+// planes' stride).
+void Execution::place_window(int first) {
+    for (size_t k = 0; k < grid_symbols_.size(); ++k) {
+        Arg a = grid_planes_[k];
+        if (a.type.base == BaseType::String) a.s += first;
+        else a.f += first;
+        symbols_[size_t(grid_symbols_[k])] = a;
+    }
+    for (auto [operand, sym] : window_operands_) operand_args_[size_t(operand)] = symbols_[size_t(sym)];
+}
+
+// The points being shaded of a symbol: npoints_ when varying, else 1.
+int Execution::points(const Arg& a) const { return a.varying ? npoints_ : 1; }
+
+// Copies one value (comps floats per element) into every point being shaded.
+void Execution::broadcast(const Arg& a, const float* value) const {
     for (int e = 0; e < a.elements; ++e)
-        for (int c = 0; c < a.comps; ++c) std::fill_n(a.plane(c, e), a.npoints, value[e * a.comps + c]);
+        for (int c = 0; c < a.comps; ++c) std::fill_n(a.plane(c, e), points(a), value[e * a.comps + c]);
+}
+
+// Zeroes (or empties) every point being shaded.
+void Execution::clear_points(const Arg& a) const {
+    for (size_t p = 0; p < planes(a); ++p) {
+        if (a.type.base == BaseType::String) std::fill_n(a.s + p * size_t(a.npoints), points(a), intern(""));
+        else std::fill_n(a.f + p * size_t(a.npoints), points(a), 0.f);
+    }
+}
+
+// The points being shaded from the host's planes of `values_points` points.
+void Execution::bind_planes(const Arg& a, const float* values, int values_points) const {
+    copy_planes(values + first_point_, size_t(values_points), a.f, size_t(a.npoints), size_t(npoints_), planes(a));
 }
 
 void Execution::bind_inputs() {
@@ -106,8 +193,7 @@ void Execution::bind_inputs() {
             if (!initialized_.empty()) std::fill(initialized_[i].begin(), initialized_[i].end(), 1);
             const Grid::Binding* b = grid_->find(s.name);
             if (!b) {
-                if (a.type.base != BaseType::String)
-                    std::fill_n(a.f, size_t(a.elements) * size_t(a.npoints) * size_t(a.comps), 0.f);
+                clear_points(a);
                 continue;
             }
             size_t per_point = size_t(a.comps) * size_t(a.elements);
@@ -119,10 +205,10 @@ void Execution::bind_inputs() {
             } else if (!a.varying) {
                 throw UsageError(fmt::format("'{}' is uniform: bind one value, not one per point", s.name));
             } else {
-                if (b->values.size() != per_point * size_t(npoints_))
+                if (b->values.size() != per_point * size_t(grid_->npoints()))
                     throw UsageError(fmt::format("'{}' is a {} and needs {} values per point", s.name,
                                                  s.type.name(), per_point));
-                std::copy(b->values.begin(), b->values.end(), a.f);
+                bind_planes(a, b->values.data(), grid_->npoints());
             }
         } else if (s.kind == SymbolKind::Param) {
             bind_param(int(i));
@@ -136,21 +222,26 @@ void Execution::bind_param(int symbol) {
     if (!initialized_.empty()) std::fill(initialized_[size_t(symbol)].begin(), initialized_[size_t(symbol)].end(), 1);
     if (const ParamValue* v = instance_.bound(symbol)) {
         if (a.type.base == BaseType::String) {
-            for (int p = 0; p < a.npoints; ++p)
+            for (int p = 0; p < points(a); ++p)
                 for (int e = 0; e < a.elements; ++e) a.str(p, e) = intern(v->strings[size_t(e)]);
         } else if (!v->varying) {
             broadcast(a, v->floats.data());
         } else {
-            if (v->npoints != npoints_)
+            if (v->npoints != grid_->npoints())
                 throw UsageError(fmt::format("parameter '{}' has values for {} points, the grid has {}", s.name,
-                                             v->npoints, npoints_));
-            std::copy(v->floats.begin(), v->floats.end(), a.f);
+                                             v->npoints, grid_->npoints()));
+            bind_planes(a, v->floats.data(), v->npoints);
         }
         return;
     }
-    if (s.has_init_code()) return;  // run() runs the init code
+    if (s.has_init_code()) {
+        // The init code runs on it (run_part); a varying one lives in the
+        // whole grid's planes, which no run resets.
+        if (in_grid(symbol)) clear_points(a);
+        return;
+    }
     if (a.type.base == BaseType::String) {
-        for (int p = 0; p < a.npoints; ++p)
+        for (int p = 0; p < points(a); ++p)
             for (int e = 0; e < a.elements; ++e) a.str(p, e) = intern(s.value.strings[size_t(e)]);
         return;
     }
@@ -189,22 +280,39 @@ void Execution::bind_param(int symbol) {
 
 bool Execution::run(const Grid& grid) {
     grid_ = &grid;
-    if (grid.npoints() != npoints_ || symbols_.empty()) {
-        npoints_ = grid.npoints();
-        allocate();
-    } else if (errors_ > 0) {
-        // A kernel that failed may have left points of a symbol unwritten that
-        // runs do not reset (ShaderMaster::cleared_each_run): start clean.
-        std::fill(floats_.begin(), floats_.end(), 0.f);
-    }
-    shape_ = grid.shape();
-    grid_globals_.clear();
-    bind_inputs();
+    int n = grid.npoints();
+    if (n != grid_points_) lay_out_grid(n);
+    int strip = strip_points_ > 0 && n > strip_points_ ? strip_points_ : n;
+    stripped_ = strip < n;
     stats_ = {};
     errors_ = 0;
     reported_.clear();
     stopped_ = nan_reported_ = false;
     random_state_ = 0x9e3779b9u;
+    for (int first = 0; first < n; first += strip) run_part(first, std::min(strip, n - first));
+    place_window(0);  // what value() and symbol() show: the whole grid
+    return errors_ == 0;
+}
+
+// Shades points [first, first + count) of the grid: all of them, or one strip.
+void Execution::run_part(int first, int count) {
+    first_point_ = first;
+    if (count != npoints_) {
+        npoints_ = count;
+        lay_out();
+    } else if (dirty_) {
+        // A kernel that failed may have left points of a symbol unwritten that
+        // runs do not reset (ShaderMaster::cleared_each_run): start clean.
+        std::fill(floats_.begin(), floats_.end(), 0.f);
+    }
+    dirty_ = false;
+    place_window(first);
+    // A strip has no neighbours (no code that looks at them runs in strips).
+    shape_ = stripped_ ? GridShape{count, 1, false} : grid_->shape();
+    host_views_.clear();
+    bind_inputs();
+    ++stats_.strips;
+    budget_used_ = 0;
     // The outermost run mask, all points on, is never changed by a run (leave()
     // stops above it): keep it from one grid to the next of the same size.
     if (levels_.empty() || levels_[0].bits.size() != size_t(npoints_) || levels_[0].count != npoints_)
@@ -212,12 +320,12 @@ bool Execution::run(const Grid& grid) {
     else levels_.resize(1);
     loops_.clear();
     calls_.clear();
+    if (stopped_) return;  // the budget ran out in an earlier strip
     for (size_t i = 0; i < object_.symbols.size(); ++i) {
         const Symbol& s = object_.symbols[i];
         if (s.kind == SymbolKind::Param && s.has_init_code() && !instance_.bound(int(i))) run_block(s.init_begin, s.init_end);
     }
     run_block(object_.main_begin, int(object_.code.size()));
-    return errors_ == 0;
 }
 
 Mask Execution::mask_of(const Level& l) const {
@@ -234,7 +342,8 @@ void Execution::run_block(int begin, int end) {
         if (current().count == 0) return;
         const PreparedOp& op = ops[size_t(pc)];
         const Instruction& ins = object_.code[size_t(pc)];
-        if (++stats_.instructions > options_.instruction_budget) {
+        ++stats_.instructions;
+        if (++budget_used_ > options_.instruction_budget) {
             // Name the innermost loop: that is where the time went.
             const Instruction& at = loops_.empty() ? ins : object_.code[size_t(loops_.back().pc)];
             runtime_error(at, fmt::format("stopped after {} instructions (the instruction budget): is a loop endless?",
@@ -386,7 +495,8 @@ void Execution::run_light_block(int pc) {
     const PreparedOp& op = master_.ops()[size_t(pc)];
     const Instruction& ins = object_.code[size_t(pc)];
     bool illuminate = op.kind == PreparedOp::Kind::Illuminate;
-    const Arg* L = value("L");
+    int l = find_observable("L");
+    const Arg* L = l < 0 ? nullptr : &symbols_[size_t(l)];
     const Arg* Ps = global("Ps");
     const Arg* pos = illuminate ? &symbols_[size_t(ins.args[0])] : nullptr;
     size_t axis_arg = illuminate ? 1 : 0;
@@ -428,6 +538,7 @@ void Execution::run_light_block(int pc) {
 // loop would otherwise repeat it every iteration.
 void Execution::runtime_error(const Instruction& ins, const std::string& message) {
     ++errors_;
+    dirty_ = true;
     if (!reported_.emplace(&ins, message).second) return;
     const std::string& file = ins.file < int(object_.source_files.size()) ? object_.source_files[size_t(ins.file)] : "";
     host_.error(RuntimeError{file, ins.line, message});
@@ -444,7 +555,7 @@ void Execution::check_nan(const Instruction& ins, const Arg* args) {
         if (!ins.writes(k) || a.type.base == BaseType::String) continue;
         for (int e = 0; e < a.elements; ++e)
             for (int c = 0; c < a.comps; ++c)
-                for (int i = 0; i < a.npoints; ++i) {
+                for (int i = 0; i < points(a); ++i) {
                     if (a.varying && !cur.bits[size_t(i)]) continue;
                     float v = a.plane(c, e)[i];
                     if (std::isfinite(v)) continue;
@@ -499,18 +610,19 @@ bool Execution::space_matrix(ustring from, ustring to, float m[16]) {
 const Arg* Execution::global(std::string_view name) {
     for (size_t i = 0; i < object_.symbols.size(); ++i)
         if (object_.symbols[i].kind == SymbolKind::Global && object_.symbols[i].name == name) return &symbols_[i];
+    if (auto it = host_views_.find(name); it != host_views_.end()) return &it->second;
     const Grid::Binding* b = grid_ ? grid_->find(name) : nullptr;
     if (!b) return nullptr;
     // A value the host bound but the shader does not name (du for Du(), Ng
-    // for faceforward()): a read-only view of the binding.
-    Arg a;
+    // for faceforward()): a read-only view of the binding, from the first
+    // point being shaded on.
+    Arg& a = host_views_[std::string(name)];
     a.varying = b->varying;
-    a.npoints = b->varying ? npoints_ : 1;
+    a.npoints = b->varying ? grid_->npoints() : 1;
     a.comps = int(b->values.size()) / a.npoints;
     a.type = TypeDesc(a.comps == 1 ? BaseType::Float : a.comps == 16 ? BaseType::Matrix : BaseType::Point);
-    a.f = const_cast<float*>(b->values.data());
-    grid_globals_.push_back(a);
-    return &grid_globals_.back();
+    a.f = const_cast<float*>(b->values.data()) + (b->varying ? first_point_ : 0);
+    return &a;
 }
 
 float Execution::random01() {
@@ -535,12 +647,17 @@ bool Execution::query(std::string_view kind, ustring name, TypeDesc type, float*
     return host_.query(std::string(kind), *name, v) && store_host_value(v, type, floats, strings);
 }
 
-const Arg* Execution::value(std::string_view name) const {
+int Execution::find_observable(std::string_view name) const {
     for (size_t i = 0; i < object_.symbols.size(); ++i) {
         const Symbol& s = object_.symbols[i];
-        if ((s.kind == SymbolKind::Global || s.kind == SymbolKind::Param) && s.name == name) return &symbols_[i];
+        if (observable(s) && s.name == name) return int(i);
     }
-    return nullptr;
+    return -1;
+}
+
+const Arg* Execution::value(std::string_view name) const {
+    int i = find_observable(name);
+    return i < 0 ? nullptr : &symbols_[size_t(i)];
 }
 
 }  // namespace sheen

@@ -7,8 +7,9 @@
 #include "shader.h"
 
 #include <cstdint>
-#include <deque>
+#include <map>
 #include <set>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -16,32 +17,59 @@ namespace sheen {
 
 struct ShadingOptions {
     MathMode math = MathMode::Precise;
-    // Instructions one grid may execute (each counted once however many
-    // points it runs for) before the run is stopped as a runaway loop.
+    // Instructions one grid, or one strip of it, may execute (each counted
+    // once however many points it runs for) before the run is stopped as a
+    // runaway loop. A strip runs no more instructions than its whole grid
+    // would, so a run stopped in strips would have been stopped whole.
     uint64_t instruction_budget = 100'000'000;
     // Report reads of variables that no statement has assigned yet (slower).
     bool check_uninitialized = false;
     // Report the first instruction that produces a NaN or an infinity.
     bool debug_nan = false;
+    // Grids of more points than this are shaded in strips of this many
+    // consecutive points (the last one shorter), so that every temporary's
+    // plane stays in cache; 0: never. Only code whose results cannot change
+    // runs in strips (see Execution), and the results are the same, bit for
+    // bit. Of 256 to 2048, 1024 was the best or within the noise of the
+    // best on the benchmark shaders (docs/benchmarks.md).
+    int strip_points = 1024;
 };
 
 struct ExecutionStats {
-    uint64_t instructions = 0;        // instructions executed, once per grid each
-    uint64_t point_instructions = 0;  // the same weighted by the points they ran for
+    uint64_t instructions = 0;        // instructions executed, once per grid (or strip) each
+    uint64_t point_instructions = 0;  // the same weighted by the points they ran for (1 when uniform)
+    int strips = 0;                   // passes over the grid: 1 unless it was shaded in strips
 };
 
+// Strips: when the code allows it (ShaderMaster::strip_safe), neither
+// debug_nan nor check_uninitialized is on (they report the first bad point
+// in point order), and the code's varying instructions outnumber its uniform
+// ones (which run again in every strip: a shader whose work is uniform must
+// cost the same on any grid), a grid of more than strip_points points is
+// shaded one strip after another. Locals and temporaries then have storage
+// for one strip, which stays in cache; the varying globals and parameters
+// keep whole-grid planes, and each strip binds and computes its own points
+// of them in place, so that value() and symbol() show the whole grid. This
+// is decided once, when the Execution is made. Run-time errors are still
+// reported once per instruction and message, but strip by strip, so two
+// instructions' errors may come in another order than in one pass. In the
+// stats, instructions count once per strip, and so does a uniform one in
+// point_instructions; the varying ones' points add up to one pass's.
 class Execution : private KernelServices {
 public:
     Execution(const ShaderInstance& instance, ShadingHost& host, ShadingOptions options = {});
 
-    // Shades the grid. Run-time errors go to the host with their source line;
-    // returns false if there were any. The other points' results stay intact.
+    // Shades the grid. Run-time errors go to the host with their source line,
+    // once per instruction and message; returns false if there were any. The
+    // other points' results stay intact. When the budget stops a run in
+    // strips, the strips after it keep the values bound to them.
     bool run(const Grid& grid);
 
     // The value of a global or parameter after run() (Ci, Oi, P, N, output
     // parameters, ...), or null when the shader has no such variable.
     const Arg* value(std::string_view name) const;
-    // Any symbol's value after run(), by index.
+    // Any symbol's value after run(), by index. After a run in strips a
+    // local or temporary holds the last strip's points only (its npoints).
     const Arg& symbol(int index) const { return symbols_[size_t(index)]; }
     const ExecutionStats& stats() const { return stats_; }
 
@@ -63,29 +91,54 @@ private:
     ShadingOptions options_;
     ExecutionStats stats_;
 
-    int npoints_ = 0;
+    int strip_points_ = 0;  // 0: this code never runs in strips
+    bool stripped_ = false;  // this run is in strips
+    int first_point_ = 0;    // the grid's index of the first point being shaded
+    int npoints_ = 0;        // the points being shaded: the grid's, or the strip's
     GridShape shape_;
     const Grid* grid_ = nullptr;
+    std::vector<Arg> symbols_;  // one view per symbol
+    // Locals, temporaries, constants and uniform values, for npoints_ points.
     std::vector<float> floats_;
     std::vector<std::pair<size_t, size_t>> cleared_ranges_;  // [begin, end) of floats_ reset before each run
     std::vector<ustring> strings_;
-    std::vector<Arg> symbols_;        // one view per symbol
+    // The varying globals and parameters (sorted), in whole-grid planes, and
+    // the operands that name them (index into operand_args_, symbol): their
+    // views move to each strip's points (place_window).
+    std::vector<int> grid_symbols_;
+    std::vector<std::pair<int, int>> window_operands_;
+    std::vector<Arg> grid_planes_;  // per grid symbol: its view from point 0
+    std::vector<float> grid_floats_;
+    std::vector<ustring> grid_strings_;
+    int grid_points_ = 0;
     std::vector<Arg> operand_args_;  // one per operand of every instruction
-    std::deque<Arg> grid_globals_;   // views of grid bindings the shader does not name (stable addresses)
+    // Views of grid bindings the shader does not name (map nodes keep their addresses).
+    std::map<std::string, Arg, std::less<>> host_views_;
     std::vector<std::vector<uint8_t>> initialized_;  // check_uninitialized: per symbol and point
     std::vector<Level> levels_;
     std::vector<LoopFrame> loops_;
     std::vector<size_t> calls_;  // the level of each functioncall being run
     const Instruction* current_ = nullptr;
     bool stopped_ = false, nan_reported_ = false;
+    bool dirty_ = false;  // an error since floats_ was last zeroed: a kernel may have left points unwritten
     int errors_ = 0;
+    uint64_t budget_used_ = 0;  // instructions of this grid or strip
     std::set<std::pair<const Instruction*, std::string>> warned_;    // warnings are given once
     std::set<std::pair<const Instruction*, std::string>> reported_;  // errors, once per run
     uint32_t random_state_ = 0x9e3779b9u;
 
-    void allocate();
+    bool in_grid(int symbol) const;
+    void lay_out_grid(int points);
+    void lay_out();
+    void place_window(int first);
+    void run_part(int first, int count);
+    int points(const Arg& a) const;
+    void broadcast(const Arg& a, const float* value) const;
+    void clear_points(const Arg& a) const;
+    void bind_planes(const Arg& a, const float* values, int values_points) const;
     void bind_inputs();
     void bind_param(int symbol);
+    int find_observable(std::string_view name) const;
     void run_block(int begin, int end);
     void run_kernel(int pc);
     void run_if(int pc);

@@ -48,6 +48,21 @@ ShaderMaster::ShaderMaster(ShaderObject object) : object_(std::move(object)) {
         ops_.push_back(op);
     }
     find_cleared();
+    strip_safe_ = find_strip_safe();
+}
+
+bool ShaderMaster::find_strip_safe() const {
+    using K = PreparedOp::Kind;
+    for (size_t pc = 0; pc < ops_.size(); ++pc) {
+        switch (ops_[pc].kind) {
+        case K::Kernel: case K::Missing:
+            if (!op_traits(object_, object_.code[pc]).pointwise) return false;
+            break;
+        case K::Illuminance: case K::Illuminate: case K::Solar: case K::Gather: return false;
+        case K::If: case K::Loop: case K::Break: case K::Continue: case K::FunctionCall: case K::Return: break;
+        }
+    }
+    return true;
 }
 
 void ShaderMaster::find_cleared() {

@@ -55,6 +55,12 @@ public:
     // is a whole write by a top-level instruction of the main code (which
     // runs once, for every point, before anything can read the symbol).
     bool cleared_each_run(int symbol) const { return cleared_[size_t(symbol)] != 0; }
+    // Whether running the code over a grid in strips (parts of consecutive
+    // points, one after another) gives what one pass over the grid gives:
+    // every instruction is pointwise (code_edit.h: no derivatives, lights,
+    // rays, random numbers, printf or bake), and there is no illuminance,
+    // illuminate, solar or gather block.
+    bool strip_safe() const { return strip_safe_; }
 
     // The master specialized for these constant parameter values (see
     // ShaderInstance::specialize), made once per distinct set of values and
@@ -68,10 +74,12 @@ private:
     std::vector<PreparedOp> ops_;
     std::vector<int> operands_;
     std::vector<uint8_t> cleared_;  // per symbol
+    bool strip_safe_ = false;
     mutable std::mutex cache_mutex_;
     mutable std::map<std::string, std::shared_ptr<const ShaderMaster>> cache_;
 
     void find_cleared();
+    bool find_strip_safe() const;
 };
 
 // A parameter value given by the host: uniform (one value) or varying (one
