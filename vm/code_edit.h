@@ -36,6 +36,10 @@ struct OpTraits {
     bool repeatable : 1 = false;   // the same inputs give the same results (CSE)
     bool whole_write : 1 = false;  // writes all of argument 0 and nothing else
     bool hoistable : 1 = false;    // may run where it was not asked for (no errors, no host)
+    // Reads no other point (no derivatives), runs no lights or rays, and has
+    // no effect whose order shows (printf, bake, random numbers): running it
+    // over a grid's points in several parts gives the same results.
+    bool pointwise : 1 = false;
 };
 // Inline: the passes ask it of every instruction, many times a pass.
 inline OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
@@ -57,6 +61,8 @@ inline OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
     t.hoistable = t.foldable && ins.op != "aref" && !ins.op.partial_write() &&
                   std::none_of(ins.args.begin(), ins.args.end(),
                                [&](int a) { return obj.symbols[size_t(a)].type.base == BaseType::String; });
+    t.pointwise = !(flags & (kNeedsDerivatives | kCallsLights | kIlluminanceOnly | kTracesRays | kSideEffects |
+                             kNotConstant));
     return t;
 }
 
