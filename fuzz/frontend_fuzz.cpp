@@ -4,7 +4,8 @@
 // sanitizer report is a bug. A shader that compiles must also survive the
 // object-file round trip, and must shade a small grid the same at -O0 as
 // at -O2 with its instance specialized (a differential check of the
-// optimizer: a difference aborts).
+// optimizer: a difference aborts), and the same again in strips of one
+// point (a check of strip-mining: a difference in any bit aborts).
 #include "compile.h"
 #include "execute.h"
 #include "roundtrip.h"
@@ -15,6 +16,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <string>
 
@@ -35,10 +37,13 @@ struct Shaded {
     std::unique_ptr<Execution> exec;
 };
 
-// Runs an instance on a 2x2 grid with a small budget (fuzzed loops can be endless).
-Shaded shade(const ShaderInstance& instance, SilentHost& host) {
+// Runs an instance on a 2x2 grid with a small budget (fuzzed loops can be
+// endless), in one pass or, where the code allows it, in strips of
+// `strip_points` points.
+Shaded shade(const ShaderInstance& instance, SilentHost& host, int strip_points = 0) {
     ShadingOptions options;
     options.instruction_budget = 20000;
+    options.strip_points = strip_points;
     Shaded s;
     s.exec = std::make_unique<Execution>(instance, host, options);
     try {
@@ -77,6 +82,33 @@ bool same_values(const Arg& a, const Arg& b) {
     return true;
 }
 
+bool same_bits(const Arg& a, const Arg& b) {
+    for (int e = 0; e < a.elements; ++e) {
+        if (a.type.base == BaseType::String) {
+            for (int i = 0; i < a.npoints; ++i)
+                if (*a.str(i, e) != *b.str(i, e)) return false;
+            continue;
+        }
+        for (int c = 0; c < a.comps; ++c)
+            if (std::memcmp(a.plane(c, e), b.plane(c, e), sizeof(float) * size_t(a.npoints)) != 0) return false;
+    }
+    return true;
+}
+
+// Strips must give what one pass gives, to the bit (vm/execute.h).
+void check_strips(const ShaderInstance& instance, const Shaded& one_pass, SilentHost& host) {
+    Shaded strips = shade(instance, host, 1);
+    if (!strips.ok || strips.exec->stats().strips == 1) return;  // not stripped, or an error (strips differ there)
+    for (const Symbol& s : instance.runnable().object().symbols) {
+        if (s.kind != SymbolKind::Global && s.kind != SymbolKind::Param) continue;
+        const Arg *va = one_pass.exec->value(s.name), *vb = strips.exec->value(s.name);
+        if (va && vb && !same_bits(*va, *vb)) {
+            std::fprintf(stderr, "strips of one point and one pass give different values of %s\n", s.name.c_str());
+            std::abort();
+        }
+    }
+}
+
 void check_optimizer(const std::string& text, const ShaderObject& optimized) {
     SourceManager sources;
     std::ostringstream messages;
@@ -94,6 +126,7 @@ void check_optimizer(const std::string& text, const ShaderObject& optimized) {
     SilentHost host;
     Shaded a = shade(reference, host), b = shade(specialized, host);
     if (!a.ok || !b.ok) return;  // errors and budget stops may fall at other points
+    check_strips(specialized, b, host);
     for (const Symbol& s : plain->symbols) {
         if (s.kind != SymbolKind::Global && !(s.kind == SymbolKind::Param && s.output)) continue;
         const Arg *va = a.exec->value(s.name), *vb = b.exec->value(s.name);
