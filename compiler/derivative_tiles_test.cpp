@@ -4,7 +4,7 @@
 // their shaders, at -O0 and at -O2. Inputs are chosen as sums of powers of
 // two where a test wants exact answers, so that the companions' P + dPdu*du
 // rounds to nothing.
-#include "compile.h"
+#include "compile_testing.h"
 #include "execute.h"
 #include "grid.h"
 #include "host.h"
@@ -28,28 +28,13 @@ namespace {
 using Vec = std::array<float, 3>;
 
 std::shared_ptr<const ShaderMaster> compile(const std::string& source, int level) {
-    std::ostringstream messages;
-    SourceManager sources;
-    std::optional<ShaderObject> obj;
-    {
-        Diagnostics diags(sources, messages);
-        CompileOptions o;
-        o.optimize = OptimizeOptions::level(level);
-        obj = compile_text("test.sl", source, o, diags);
-    }  // the destructor flushes held diagnostics into `messages`
-    if (!obj) throw std::runtime_error("compile failed:\n" + messages.str());
-    return std::make_shared<const ShaderMaster>(std::move(*obj));
+    ShaderObject obj;
+    ::testing::AssertionResult compiled = testing::compile(std::nullopt, source, obj, level);
+    if (!compiled) throw std::runtime_error(compiled.message());
+    return std::make_shared<const ShaderMaster>(std::move(obj));
 }
 
-// A DefaultHost that keeps printf output and errors instead of printing them.
-class QuietHost : public DefaultHost {
-public:
-    std::string printed;
-    std::vector<std::string> errors;
-    void print(const std::string& text) override { printed += text; }
-    void error(const RuntimeError& e) override { errors.push_back(e.message); }
-    void warning(const RuntimeError&) override {}
-};
+using testing::QuietHost;
 
 std::vector<float> planes(const std::vector<Vec>& points) {
     std::vector<float> out(3 * points.size());

@@ -6,7 +6,7 @@
 // outputs, bit for bit, before and after. The shape pins down what the pass
 // did; the run proves that it kept the meaning.
 #include "code_edit.h"
-#include "compile.h"
+#include "compile_testing.h"
 #include "execute.h"
 #include "grid.h"
 #include "host.h"
@@ -31,36 +31,13 @@ namespace {
 
 // ---- compiling ------------------------------------------------------------------
 
-// Compiles `source` at -O`level` into `out`; on errors the assertion carries
-// the compiler's messages.
+// Compiles `source` at -O`level` into `out`.
 ::testing::AssertionResult compile(const std::string& source, ShaderObject& out, int level = 0) {
-    std::ostringstream messages;
-    SourceManager sources;
-    std::optional<ShaderObject> obj;
-    {
-        Diagnostics diags(sources, messages);
-        CompileOptions o;
-        o.optimize = OptimizeOptions::level(level);
-        obj = compile_text("test.sl", source, o, diags);
-    }  // the destructor flushes held diagnostics into `messages`
-    if (!obj) return ::testing::AssertionFailure() << "compile failed:\n" << messages.str();
-    out = std::move(*obj);
-    return ::testing::AssertionSuccess();
+    return testing::compile(std::nullopt, source, out, level);
 }
 
 ::testing::AssertionResult compile_path(const std::filesystem::path& path, ShaderObject& out, int level = 0) {
-    std::ostringstream messages;
-    SourceManager sources;
-    std::optional<ShaderObject> obj;
-    {
-        Diagnostics diags(sources, messages);
-        CompileOptions o;
-        o.optimize = OptimizeOptions::level(level);
-        obj = compile_file(path.string(), o, diags);
-    }
-    if (!obj) return ::testing::AssertionFailure() << "compile of " << path << " failed:\n" << messages.str();
-    out = std::move(*obj);
-    return ::testing::AssertionSuccess();
+    return testing::compile(path, "", out, level);
 }
 
 // The shader library, found from this file (no macro names the source tree).
@@ -115,15 +92,7 @@ std::string listing(const ShaderObject& obj) { return write_object(obj); }
 
 // ---- running --------------------------------------------------------------------
 
-// A DefaultHost that keeps printf output and errors instead of printing them.
-class QuietHost : public DefaultHost {
-public:
-    std::string printed;
-    std::vector<std::string> errors;
-    void print(const std::string& text) override { printed += text; }
-    void error(const RuntimeError& e) override { errors.push_back(e.message); }
-    void warning(const RuntimeError&) override {}
-};
+using testing::QuietHost;
 
 struct Outputs {
     bool ok = false;

@@ -4,7 +4,7 @@
 // from source and runs them on a 37x29 grid (1073 points) in strips of 100
 // points, which do not divide the grid, and with strips off.
 #include "code_edit.h"
-#include "compile.h"
+#include "compile_testing.h"
 #include "execute.h"
 #include "grid.h"
 #include "host.h"
@@ -32,18 +32,9 @@ constexpr int kNu = 37, kNv = 29, kStrip = 100;
 const fs::path kSource = fs::path(__FILE__).parent_path().parent_path();
 const fs::path kSharedBench = kSource / "../shared/bench-shaders";
 
+// At slc's default level, -O2.
 ::testing::AssertionResult compile(const std::optional<fs::path>& path, const std::string& text, ShaderObject& out) {
-    std::ostringstream messages;
-    SourceManager sources;
-    std::optional<ShaderObject> obj;
-    {
-        Diagnostics diags(sources, messages);
-        obj = path ? compile_file(path->string(), CompileOptions{}, diags)
-                   : compile_text("test.sl", text, CompileOptions{}, diags);
-    }  // the destructor flushes held diagnostics into `messages`
-    if (!obj) return ::testing::AssertionFailure() << "compile failed:\n" << messages.str();
-    out = std::move(*obj);
-    return ::testing::AssertionSuccess();
+    return testing::compile(path, text, out, 2);
 }
 
 std::shared_ptr<const ShaderMaster> master_of(const std::string& source) {
@@ -52,14 +43,7 @@ std::shared_ptr<const ShaderMaster> master_of(const std::string& source) {
     return std::make_shared<const ShaderMaster>(std::move(obj));
 }
 
-class QuietHost : public DefaultHost {
-public:
-    std::string printed;
-    std::vector<std::string> errors;
-    void print(const std::string& text) override { printed += text; }
-    void error(const RuntimeError& e) override { errors.push_back(e.message); }
-    void warning(const RuntimeError&) override {}
-};
+using testing::QuietHost;
 
 // The test patch with Cs, Os and Ng different from point to point, so that
 // each strip must take its own slice of them. Ng faces the eye at two points
