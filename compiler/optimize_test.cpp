@@ -379,6 +379,24 @@ TEST(OptimizeCopyProp, OpThenCopyWritesDirectly) {
     EXPECT_TRUE(same_outputs(before, after));
 }
 
+TEST(OptimizeCopyProp, ChainOfCopiesKeepsItsValue) {
+    // -O0 code for `a = g(s)` through two inlined calls: op -> t2 -> t1 -> a.
+    // One sweep writes the op through the first copy; the copy it removed
+    // must not then be written through the next one.
+    ShaderObject before;
+    ASSERT_TRUE(compile(R"(float f(float x) { return x * 2; }
+        float g(float x) { float y = f(x); return y; }
+        surface t() { float a = g(s); Ci = 0; if (t > 0.3) Ci = a; })",
+                        before));
+    ShaderObject after = before;
+    simplify_branches(after);  // the functioncall blocks go: the copies share one region
+    while (propagate_copies(after)) {
+    }
+    int a = symbol(after, "a");
+    EXPECT_GT(writes_of(after, a), 0) << listing(after);
+    EXPECT_TRUE(same_outputs(before, after));
+}
+
 TEST(OptimizeCopyProp, NotAcrossAnIf) {
     // x = u holds after the if only at the points that took it: the read
     // after the if must stay a read of x.
@@ -915,6 +933,11 @@ TEST(OptimizePipeline, StdlibShadersKeepTheirResults) {
 // left early by some points, inlined functions with early returns, copies
 // and repeated expressions across all of them.
 const char* kTricky[] = {
+    // A value returned through two calls is a chain of copies read only in
+    // a varying if: write-through once lost it (testsuite/opt-write-through-chain).
+    R"(float f(float x) { return x * 2; }
+    float g(float x) { float y = f(x); return y; }
+    surface t() { float a = g(s); Ci = 0; if (t > 0.3) Ci = a; })",
     R"(surface t(float Kd = 0.5) {
         float f = 0, i;
         for (i = 0; i < 8; i += 1) {

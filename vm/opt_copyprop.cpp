@@ -117,6 +117,9 @@ bool write_through(ShaderObject& obj) {
     bool changed = false;
     for (size_t pc = 0; pc < obj.code.size(); ++pc) {
         const Instruction& def = obj.code[pc];
+        // A copy removed by this sweep (its def writes through it now) is no
+        // def any more: writing through it would lose the value it passed on.
+        if (edit.removed(int(pc))) continue;
         if (is_control(def.op) || def.written != 1u || def.args.empty() || partial_write(def.op)) continue;
         int t = def.args[0];
         const Symbol& st = obj.symbols[size_t(t)];
@@ -124,7 +127,7 @@ bool write_through(ShaderObject& obj) {
             continue;
         // The copy out of t must be its next use, in the same region.
         int k = next_use_in_region(obj, start, pc, t);
-        if (k < 0 || !is_copy(obj, obj.code[size_t(k)]) || obj.code[size_t(k)].args[1] != t) continue;
+        if (k < 0 || edit.removed(k) || !is_copy(obj, obj.code[size_t(k)]) || obj.code[size_t(k)].args[1] != t) continue;
         int x = obj.code[size_t(k)].args[0];
         if (obj.symbols[size_t(x)].storage == Storage::Uniform && st.storage == Storage::Varying) continue;
         // Nothing between the def and the copy may touch x. The def may read
