@@ -67,7 +67,9 @@ struct Instruction {
     std::array<int, 4> jump = {-1, -1, -1, -1};
     int file = 0;  // index into ShaderObject::source_files
     int line = 0;
-    bool writes(size_t i) const { return (written >> i) & 1u; }
+    // Only the first 32 operands can be written (results and outputs come
+    // first); the others, a long spline's knots say, are read.
+    bool writes(size_t i) const { return i < 32 && ((written >> i) & 1u); }
     friend bool operator==(const Instruction&, const Instruction&) = default;
 };
 
