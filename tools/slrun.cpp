@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
     std::vector<int> size = {1, 1};
     std::vector<std::string> prints;
     std::vector<std::string> images;
-    bool stats = false, debugnan = false, check_uninit = false, no_specialize = false, needs = false;
+    bool stats = false, debugnan = false, check_uninit = false, no_specialize = false, needs = false, batch = false;
     std::string math = "precise";
     uint64_t budget = sheen::ShadingOptions{}.instruction_budget;
     app.add_option("shader", shader, "compiled shader (.slo)")->required();
@@ -148,6 +148,9 @@ int main(int argc, char** argv) {
     app.add_flag("--debugnan", debugnan, "report the first instruction that produces a NaN or an infinity");
     app.add_flag("--check-uninitialized", check_uninit, "report reads of unassigned variables");
     app.add_option("--budget", budget, "instructions per grid (or strip of it) before a run is stopped as runaway");
+    app.add_flag("--batch", batch,
+                 "shade the grid's points as a flat batch (no neighbours): derivatives come from dPdu, dPdv, du "
+                 "and dv through derivative tiles (docs/derivatives.md); images are one row");
     app.add_flag("--no-specialize", no_specialize, "run the code as compiled, without folding the parameters' values");
     app.add_flag("--needs", needs, "print what the code that runs needs (after specialization), as sltell --json does");
     app.set_version_flag("--version", fmt::format("slrun (Sheen) {}", SHEEN_VERSION_STRING));
@@ -162,7 +165,8 @@ int main(int argc, char** argv) {
         auto master = sheen::ShaderMaster::load(shader);
         sheen::ShaderInstance instance(master);
         for (const NamedValues& p : params) set_param(instance, p);
-        sheen::Grid grid = sheen::Grid::unit_square(size[0], size[1]);
+        sheen::Grid grid =
+            batch ? sheen::Grid::unit_square_batch(size[0], size[1]) : sheen::Grid::unit_square(size[0], size[1]);
         for (const NamedValues& g : globals) grid.set_uniform(g.name, numbers(g));
         sheen::DefaultHost host;
         for (const NamedValues& o : host_options) host.set_option(o.name, host_value(o));

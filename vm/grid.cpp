@@ -55,6 +55,17 @@ Grid Grid::unit_square(int nu, int nv) {
     return g;
 }
 
+Grid Grid::unit_square_batch(int nu, int nv) {
+    Grid g = unit_square(nu, nv);
+    g.shape_ = batch(g.npoints()).shape_;
+    size_t n = size_t(g.npoints());
+    std::vector<float> one(n, 1.f), zero(n, 0.f);
+    g.set_rates("s", one, zero);
+    g.set_rates("t", zero, one);
+    for (const char* moves_as_P : {"I", "Ps"}) g.set_rates(moves_as_P, g.find("dPdu")->values, g.find("dPdv")->values);
+    return g;
+}
+
 void Grid::set_uniform(std::string_view name, std::vector<float> value) {
     if (value.empty()) throw UsageError(fmt::format("'{}': no value given", name));
     bindings_[std::string(name)] = Binding{false, std::move(value)};

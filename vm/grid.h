@@ -26,6 +26,11 @@ public:
     // dv = 1/(nv-1) (1 along a direction of one point), Cs = Os = 1, Ps = P,
     // E = 0, time = dtime = 0, ncomps = 3, alpha = 1; Ci, Oi, Cl, Ol, L = 0.
     static Grid unit_square(int nu, int nv);
+    // The same points and values as a flat batch of nu*nv points, as a ray
+    // tracer would hand them over: no neighbours, but rates that say how the
+    // point moves (dPdu and dPdv for P; I and Ps move as P does, s as u and
+    // t as v), so that derivatives come from derivative tiles.
+    static Grid unit_square_batch(int nu, int nv);
 
     int npoints() const { return shape_.npoints(); }
     const GridShape& shape() const { return shape_; }
