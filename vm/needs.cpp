@@ -26,11 +26,6 @@ const std::vector<ImplicitUse>& implicit_uses() {
     return table;
 }
 
-bool takes_derivatives(const std::string& op) {
-    return op == "Du" || op == "Dv" || op == "Deriv" || op == "area" || op == "calculatenormal" ||
-           op == "filterstep" || op == "filterwidth" || op == "texture" || op == "environment" || op == "shadow";
-}
-
 // Which globals flow into each symbol (through any chain of instructions,
 // iterated to a fixed point for loops), as one bit set per symbol. Computed
 // only when some instruction takes a derivative, the one thing that asks.
@@ -123,7 +118,9 @@ void compute_needs(ShaderObject& obj) {
             bool coords = ins.args.size() > 2 && obj.symbols[ins.args[2]].type.is_float();
             if (!coords) read.insert({"s", "t"}), derivs.insert({"s", "t"});
         }
-        if ((flags & kNeedsDerivatives) && takes_derivatives(ins.op.name())) {
+        // The registry's flag, which derivative tiles read too (Du, area,
+        // the filtered lookups: texture, environment, shadow, map occlusion).
+        if (flags & kNeedsDerivatives) {
             for (size_t i = 0; i < ins.args.size(); ++i)
                 if (!ins.writes(i) && !obj.symbols[ins.args[i]].type.is_string())
                     for (int g : flow.into(ins.args[i])) derivs.insert(obj.symbols[size_t(g)].name);
