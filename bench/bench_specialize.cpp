@@ -1,10 +1,11 @@
 // sheen_specialize_bench: what ShaderInstance::specialize() costs, beside
 // what it saves. Side by side in one run, for the standard plastic (with
 // Ks = 0) and the course notes' expensive (bake pass off, the seed scene's
-// values): specializing a new set of parameter values (a cache miss: each
-// iteration binds a value not seen before), finding a set already made (a
-// hit), and shading one 32x32 and one 64x64 grid with the specialized and
-// the unspecialized code. docs/optimizer.md quotes the figures.
+// values): specializing values whose code is not made yet (the optimizer
+// runs), new values that share code already made (Kd is only computed
+// with), values already seen (a cache hit), and shading one 32x32 and one
+// 64x64 grid with the specialized and the unspecialized code.
+// docs/optimizer.md quotes the figures.
 #include "execute.h"
 #include "grid.h"
 #include "host.h"
@@ -12,6 +13,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -47,15 +49,34 @@ void bind_values(ShaderInstance& inst, const std::string& shader, float kd) {
     if (shader == "expensive") inst.set_param("Ka", std::vector<float>{1.f});
 }
 
-// A master keeps every specialization it made, so that an endless run of
-// new values would measure the page faults of an ever-growing cache; a
-// scene binds a bounded number of distinct values to one shader. So every
-// kValuesPerMaster values the run starts over with a fresh master (made
-// outside the timing, and specialized once so that its first miss, which
-// also prepares the master's unfused code, is not timed either).
+// New code: values whose specialized code the master has not made yet, so
+// that the optimizer runs. Each iteration takes a fresh master (made, and
+// its unfused code prepared, outside the timing, which is manual: only the
+// specialize() call is timed).
+void BM_SpecializeNewCode(benchmark::State& state, std::string shader) {
+    auto object = load(shader)->object();
+    for (auto _ : state) {
+        auto master = std::make_shared<const ShaderMaster>(object);
+        master->unfused();
+        ShaderInstance inst(master);
+        bind_values(inst, shader, 0.5f);
+        auto begin = std::chrono::steady_clock::now();
+        inst.specialize(FrameQueries{&frame_host()});
+        auto end = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(&inst.runnable());
+        state.SetIterationTime(std::chrono::duration<double>(end - begin).count());
+    }
+}
+
+// New values: each iteration binds a Kd not seen before. Kd is only
+// computed with (arithmetic_only_params), so these instances share the
+// code the first one made: what is timed is finding that out. A master
+// keeps every specialization it made, and a few distinct values still get
+// their own (0 and 1), so every kValuesPerMaster values the run starts over
+// with a fresh master, made and specialized once outside the timing.
 constexpr int kValuesPerMaster = 1000;
 
-void BM_SpecializeNew(benchmark::State& state, std::string shader) {
+void BM_SpecializeNewValues(benchmark::State& state, std::string shader) {
     auto object = load(shader)->object();
     std::shared_ptr<const ShaderMaster> master;
     float kd = 0.f;
@@ -65,12 +86,13 @@ void BM_SpecializeNew(benchmark::State& state, std::string shader) {
             state.PauseTiming();
             master = std::make_shared<const ShaderMaster>(object);
             ShaderInstance first(master);
+            bind_values(first, shader, 0.5f);
             first.specialize(FrameQueries{&frame_host()});
             made = 1;
             state.ResumeTiming();
         }
         ShaderInstance inst(master);
-        bind_values(inst, shader, kd += 1.f);
+        bind_values(inst, shader, kd += 1.25f);
         inst.specialize(FrameQueries{&frame_host()});
         benchmark::DoNotOptimize(&inst.runnable());
     }
@@ -107,7 +129,8 @@ void BM_Shade(benchmark::State& state, std::string shader, bool specialized) {
 int main(int argc, char** argv) {
     for (const char* shader : {"plastic", "expensive"}) {
         std::string s = shader;
-        benchmark::RegisterBenchmark(("specialize_new/" + s).c_str(), BM_SpecializeNew, s);
+        benchmark::RegisterBenchmark(("specialize_new_code/" + s).c_str(), BM_SpecializeNewCode, s)->UseManualTime();
+        benchmark::RegisterBenchmark(("specialize_new_values/" + s).c_str(), BM_SpecializeNewValues, s);
         benchmark::RegisterBenchmark(("specialize_cached/" + s).c_str(), BM_SpecializeCached, s);
         benchmark::RegisterBenchmark(("shade_specialized/" + s).c_str(), BM_Shade, s, true)->Arg(32)->Arg(64);
         benchmark::RegisterBenchmark(("shade_unspecialized/" + s).c_str(), BM_Shade, s, false)->Arg(32)->Arg(64);

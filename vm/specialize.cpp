@@ -3,7 +3,9 @@
 // then shrinks. The result is cached in the master under a key made of the
 // folded values (and of the frame's answers to the option() and
 // rendererinfo() calls the code makes), so instances that bind the same
-// values share one specialized master.
+// values share one specialized master. A parameter the code only computes
+// with (arithmetic_only_params) stays a parameter unless its value is 0 or
+// 1 somewhere, so instances that differ only in such values share one too.
 #include "code_edit.h"
 #include "host.h"
 #include "optimize.h"
@@ -11,6 +13,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 namespace sheen {
@@ -43,6 +46,14 @@ const ConstValue* foldable_value(const ShaderInstance& inst, int symbol, ConstVa
     }
     if (p.has_init_code() || !p.space.empty()) return nullptr;
     return &p.value;
+}
+
+// Whether folding a value could let a pass do more than compute with it:
+// the algebra identities act on a constant 0 or 1, and a NaN or infinite
+// result is never folded.
+bool special_number(const ConstValue& v) {
+    return std::any_of(v.floats.begin(), v.floats.end(),
+                       [](float f) { return f == 0.f || f == 1.f || !std::isfinite(f); });
 }
 
 void append_key(std::string& key, int symbol, const ConstValue& v) {
@@ -79,10 +90,15 @@ void ShaderInstance::specialize(FrameQueries frame, const OptimizeOptions& optio
     std::string key;
     for (size_t i = 0; i < original.symbols.size(); ++i) {
         ConstValue scratch;
-        if (const ConstValue* v = foldable_value(*this, int(i), scratch)) {
-            folded.emplace_back(int(i), *v);
-            append_key(key, int(i), *v);
+        const ConstValue* v = foldable_value(*this, int(i), scratch);
+        if (!v) continue;
+        if (master_->arithmetic_only(int(i)) && !special_number(*v)) {
+            // Left a parameter: the code is the same for all such values.
+            key += std::to_string(i) + ":*;";
+            continue;
         }
+        folded.emplace_back(int(i), *v);
+        append_key(key, int(i), *v);
     }
     append_frame_key(key, original, frame);
     key += "passes:" + options.signature();
@@ -116,8 +132,14 @@ const ShaderObject& ShaderMaster::unfused() const {
     std::call_once(unfused_once_, [this] {
         unfused_ = object_;
         unfuse(unfused_);
+        arithmetic_only_ = arithmetic_only_params(unfused_);
     });
     return unfused_;
+}
+
+bool ShaderMaster::arithmetic_only(int symbol) const {
+    unfused();
+    return arithmetic_only_[size_t(symbol)] != 0;
 }
 
 size_t ShaderMaster::specializations() const {
