@@ -35,7 +35,7 @@ bool only_computed_with(const ShaderObject& obj, int param, std::vector<uint8_t>
             if (!reads_derived) continue;
             if (is_control(ins.op)) return false;  // a condition, a light category, an angle
             if (!arithmetic(ins.op)) {
-                if (op_traits(obj, ins).foldable) return false;  // a fold would compute with its value
+                if (op_traits(ins).foldable) return false;  // a fold would compute with its value
                 continue;  // data for a built-in that never folds
             }
             for (size_t i = 0; i < ins.args.size(); ++i)

@@ -76,17 +76,22 @@ void CodeEdit::apply(ShaderObject& obj) {
     inserted_.clear();
 }
 
-bool reads_operand(const Instruction& ins, size_t i) { return !ins.writes(i) || partial_write(ins.op); }
-
 SymbolUses count_uses(const ShaderObject& obj) {
     SymbolUses u;
     u.reads.assign(obj.symbols.size(), 0);
     u.writes.assign(obj.symbols.size(), 0);
-    for (const Instruction& ins : obj.code)
-        for (size_t i = 0; i < ins.args.size(); ++i) {
-            if (reads_operand(ins, i)) ++u.reads[size_t(ins.args[i])];
-            if (ins.writes(i)) ++u.writes[size_t(ins.args[i])];
+    int* reads = u.reads.data();
+    int* writes = u.writes.data();
+    for (const Instruction& ins : obj.code) {
+        bool partial = partial_write(ins.op);
+        size_t n = ins.args.size();
+        const int* args = ins.args.data();
+        for (size_t i = 0; i < n; ++i) {
+            bool written = ins.writes(i);
+            reads[args[i]] += !written || partial;
+            writes[args[i]] += written;
         }
+    }
     return u;
 }
 

@@ -35,14 +35,13 @@ struct OpTraits {
     bool foldable : 1 = false;     // with constant inputs, its results are constants known now
     bool repeatable : 1 = false;   // the same inputs give the same results (CSE)
     bool whole_write : 1 = false;  // writes all of argument 0 and nothing else
-    bool hoistable : 1 = false;    // may run where it was not asked for (no errors, no host)
     // Reads no other point (no derivatives), runs no lights or rays, and has
     // no effect whose order shows (printf, bake, random numbers): running it
     // over a grid's points in several parts gives the same results.
     bool pointwise : 1 = false;
 };
 // Inline: the passes ask it of every instruction, many times a pass.
-inline OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
+inline OpTraits op_traits(const Instruction& ins) {
     OpTraits t;
     if (is_control(ins.op)) {
         t.control = true;
@@ -56,14 +55,18 @@ inline OpTraits op_traits(const ShaderObject& obj, const Instruction& ins) {
     t.foldable = t.removable && !(flags & kScene);
     t.repeatable = t.removable && !(flags & (kNotConstant | kTracesRays | kQueriesHost));
     t.whole_write = ins.written == 1u && !ins.op.partial_write() && !(flags & kQueriesHost);
-    // Strings name spaces, patterns and formats, which can fail at run time;
-    // aref fails out of range.
-    t.hoistable = t.foldable && ins.op != "aref" && !ins.op.partial_write() &&
-                  std::none_of(ins.args.begin(), ins.args.end(),
-                               [&](int a) { return obj.symbols[size_t(a)].type.base == BaseType::String; });
     t.pointwise = !(flags & (kNeedsDerivatives | kCallsLights | kIlluminanceOnly | kTracesRays | kSideEffects |
                              kNotConstant));
     return t;
+}
+
+// Whether the instruction may run where it was not asked for: foldable, and
+// it cannot fail. Strings name spaces, patterns and formats, which can fail
+// at run time; aref fails out of range.
+inline bool hoistable(const ShaderObject& obj, const Instruction& ins) {
+    return op_traits(ins).foldable && ins.op != "aref" && !ins.op.partial_write() &&
+           std::none_of(ins.args.begin(), ins.args.end(),
+                        [&](int a) { return obj.symbols[size_t(a)].type.base == BaseType::String; });
 }
 
 // Kernels that write only part of their result (an element, a component)
@@ -102,7 +105,7 @@ struct SymbolUses {
 };
 SymbolUses count_uses(const ShaderObject&);
 // Whether instruction operand i is read (not written, or written in part).
-bool reads_operand(const Instruction&, size_t i);
+inline bool reads_operand(const Instruction& ins, size_t i) { return !ins.writes(i) || partial_write(ins.op); }
 
 // The first instruction after `from` in the same straight-line region (by
 // region_starts) that names `sym` as an operand, or -1.

@@ -3,8 +3,9 @@
 #include "code_edit.h"
 #include "registry.h"
 
+#include <algorithm>
 #include <cstdint>
-#include <set>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -76,18 +77,35 @@ private:
     }
 };
 
+// Names gathered with repeats, sorted and made unique once at the end
+// (cheaper than a std::set's node per insertion for the few names a shader has).
+class Names {
+public:
+    void insert(std::string name) { names_.push_back(std::move(name)); }
+    void insert(std::initializer_list<const char*> names) { names_.insert(names_.end(), names.begin(), names.end()); }
+    const std::vector<std::string>& gathered() const { return names_; }
+    std::vector<std::string> sorted() && {
+        std::sort(names_.begin(), names_.end());
+        names_.erase(std::unique(names_.begin(), names_.end()), names_.end());
+        return std::move(names_);
+    }
+
+private:
+    std::vector<std::string> names_;
+};
+
 }  // namespace
 
 void compute_needs(ShaderObject& obj) {
     obj.calls_lights = obj.traces_rays = false;
     const auto& reg = BuiltinRegistry::standard();
-    std::set<std::string> read, written, derivs, categories, textures;
+    Names read, written, derivs, categories, textures;
     // Per symbol, whether it is in `read` and `written` already: most
     // operands are globals met before, and a set insertion compares strings.
     std::vector<uint8_t> is_read(obj.symbols.size(), 0), is_written(obj.symbols.size(), 0);
     GlobalFlow flow(obj);
     for (const Instruction& ins : obj.code) {
-        bool whole = op_traits(obj, ins).whole_write;
+        bool whole = op_traits(ins).whole_write;
         for (size_t i = 0; i < ins.args.size(); ++i) {
             int sym = ins.args[i];
             const Symbol& s = obj.symbols[size_t(sym)];
@@ -138,12 +156,12 @@ void compute_needs(ShaderObject& obj) {
         if (ins.op == "illuminate" || ins.op == "solar") written.insert("L");
     }
     // Derivatives are taken along the grid: they need u, v or P of neighbours.
-    for (const std::string& g : derivs) read.insert(g);
-    obj.globals_read.assign(read.begin(), read.end());
-    obj.globals_written.assign(written.begin(), written.end());
-    obj.globals_needing_derivatives.assign(derivs.begin(), derivs.end());
-    obj.light_categories.assign(categories.begin(), categories.end());
-    obj.textures.assign(textures.begin(), textures.end());
+    for (const std::string& g : derivs.gathered()) read.insert(g);
+    obj.globals_read = std::move(read).sorted();
+    obj.globals_written = std::move(written).sorted();
+    obj.globals_needing_derivatives = std::move(derivs).sorted();
+    obj.light_categories = std::move(categories).sorted();
+    obj.textures = std::move(textures).sorted();
 }
 
 }  // namespace sheen

@@ -31,7 +31,8 @@ public:
     uint32_t builtin_flags() const { return entry_->builtin_flags; }
 
     bool operator==(const Op& o) const { return entry_ == o.entry_; }
-    bool operator==(const char* s) const { return entry_->name == s; }
+    // The first letters decide most comparisons, without measuring `s`.
+    bool operator==(const char* s) const { return entry_->name[0] == s[0] && entry_->name == s; }
     bool operator==(const std::string& s) const { return entry_->name == s; }
     bool operator==(std::string_view s) const { return entry_->name == s; }
 

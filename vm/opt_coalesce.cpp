@@ -34,8 +34,8 @@ std::vector<int> region_numbers(const ShaderObject& obj) {
 
 // Whether the instruction's result (argument 0) starts a new life of its
 // symbol: a whole write that does not read the symbol too.
-bool starts_life(const ShaderObject& obj, const Instruction& ins) {
-    if (ins.args.empty() || !ins.writes(0) || is_control(ins.op) || !op_traits(obj, ins).whole_write) return false;
+bool starts_life(const Instruction& ins) {
+    if (ins.args.empty() || !ins.writes(0) || is_control(ins.op) || !op_traits(ins).whole_write) return false;
     for (size_t k = 1; k < ins.args.size(); ++k)
         if (ins.args[k] == ins.args[0]) return false;
     return true;
@@ -60,7 +60,7 @@ bool split_temporaries(ShaderObject& obj) {
     std::vector<std::vector<Occurrence>> occurrences(obj.symbols.size());
     for (int pc = 0; pc < int(obj.code.size()); ++pc) {
         const Instruction& ins = obj.code[size_t(pc)];
-        bool starts = starts_life(obj, ins);
+        bool starts = starts_life(ins);
         for (size_t i = 0; i < ins.args.size(); ++i)
             if (writes[size_t(ins.args[i])] > 1) occurrences[size_t(ins.args[i])].push_back({pc, i, starts && i == 0});
     }
@@ -105,7 +105,7 @@ bool coalesce_temporaries(ShaderObject& obj) {
     }
     for (int pc = 0; pc < int(obj.code.size()); ++pc) {
         const Instruction& ins = obj.code[size_t(pc)];
-        bool whole = !is_control(ins.op) && op_traits(obj, ins).whole_write;
+        bool whole = !is_control(ins.op) && op_traits(ins).whole_write;
         for (size_t i = 0; i < ins.args.size(); ++i) {
             Life& l = lives[size_t(ins.args[i])];
             if (!l.eligible) continue;

@@ -34,7 +34,7 @@ bool eliminate_common_subexpressions(ShaderObject& obj) {
     for (size_t pc = 0; pc < obj.code.size(); ++pc) {
         if (start[pc]) available.clear();
         Instruction& ins = obj.code[pc];
-        OpTraits traits = op_traits(obj, ins);
+        OpTraits traits = op_traits(ins);
         bool candidate = traits.repeatable && traits.whole_write && ins.op != Op::assign() &&
                          obj.symbols[size_t(ins.args[0])].type.arraylen == 0;
         if (candidate) {

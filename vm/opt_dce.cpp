@@ -33,7 +33,7 @@ bool remove_unread(ShaderObject& obj) {
         again = false;
         for (size_t pc = obj.code.size(); pc-- > 0;) {
             const Instruction& ins = obj.code[pc];
-            if (edit.removed(int(pc)) || !op_traits(obj, ins).removable || !unread_results(obj, ins, uses)) continue;
+            if (edit.removed(int(pc)) || !op_traits(ins).removable || !unread_results(obj, ins, uses)) continue;
             edit.remove(int(pc));
             for (size_t i = 0; i < ins.args.size(); ++i)
                 if (reads_operand(ins, i)) --uses.reads[size_t(ins.args[i])];
@@ -59,7 +59,7 @@ bool remove_overwritten(ShaderObject& obj) {
         const Instruction& ins = obj.code[pc];
         for (size_t i = 0; i < ins.args.size(); ++i)
             if (reads_operand(ins, i)) pending[size_t(ins.args[i])] = -1;
-        OpTraits traits = op_traits(obj, ins);
+        OpTraits traits = op_traits(ins);
         for (size_t i = 0; i < ins.args.size(); ++i)
             if (ins.writes(i) && !(i == 0 && traits.whole_write)) pending[size_t(ins.args[i])] = -1;
         if (!traits.whole_write || !traits.removable) continue;

@@ -16,7 +16,7 @@ bool demote_to_uniform(ShaderObject& obj) {
         inferred[i] = (s.kind == SymbolKind::Temp || s.kind == SymbolKind::Local) && s.storage == Storage::Varying;
     }
     for (const Instruction& ins : obj.code) {
-        if (is_control(ins.op) || op_traits(obj, ins).foldable) continue;
+        if (is_control(ins.op) || op_traits(ins).foldable) continue;
         for (size_t i = 0; i < ins.args.size(); ++i)
             if (ins.writes(i)) inferred[size_t(ins.args[i])] = 0;
     }

@@ -119,7 +119,7 @@ bool all_inputs_constant(const ShaderObject& obj, const Instruction& ins) {
 bool fold_instruction(ShaderObject& obj, int pc, FrameQueries frame, CodeEdit& edit) {
     const Instruction& ins = obj.code[size_t(pc)];
     if (ins.op == Op::assign() || !all_inputs_constant(obj, ins)) return false;
-    if (!op_traits(obj, ins).foldable && !(frame.host && frame_query(ins))) return false;
+    if (!op_traits(ins).foldable && !(frame.host && frame_query(ins))) return false;
     for (size_t i = 0; i < ins.args.size(); ++i)
         if (ins.writes(i) && obj.symbols[size_t(ins.args[i])].type.arraylen != 0) return false;
     std::vector<std::pair<size_t, ConstValue>> results;

@@ -49,8 +49,7 @@ bool hoist_from(ShaderObject& obj, int loop, const SymbolUses& uses, CodeEdit& e
     bool changed = false;
     for (int pc = loop + 1; pc < end; ++pc) {
         const Instruction& ins = obj.code[size_t(pc)];
-        OpTraits traits = op_traits(obj, ins);
-        if (!traits.hoistable || !traits.whole_write) continue;
+        if (!op_traits(ins).whole_write || !hoistable(obj, ins)) continue;
         int dst = ins.args[0];
         const Symbol& d = obj.symbols[size_t(dst)];
         if (observable(d) || d.type.arraylen != 0 || uses.writes[size_t(dst)] != 1) continue;

@@ -74,30 +74,52 @@ void optimize(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
     optimize_unfused(obj, o, frame);
 }
 
+namespace {
+
+// A pass of the fixed-point schedule, and what its changes can enable.
+struct ScheduledPass {
+    std::function<bool()> run;
+    bool reads_storage = false;          // its decisions look at symbols' storage
+    bool changes_only_storage = false;   // it edits no instruction, only storage
+};
+
+}  // namespace
+
 void optimize_unfused(ShaderObject& obj, const OptimizeOptions& o, FrameQueries frame) {
     if (!o.any()) return;
     // The passes feed each other (a fold makes a constant branch, a removed
     // branch makes a copy local, ...): they run in turn, round and round,
-    // until every pass has run once since the last change. Every pass only
-    // shrinks the code or moves it out of loops, so this ends; the bound is
-    // a guard.
-    std::vector<std::function<bool()>> passes;
+    // and a pass is due again after a change it may act on: any edit of the
+    // code makes every pass due, itself included; a change of storage only
+    // (uniform-demotion, which infers storage to a fixed point from code it
+    // leaves alone) makes due the passes that look at storage. Every pass
+    // only shrinks the code or moves it out of loops, so this ends; the
+    // bound is a guard.
+    std::vector<ScheduledPass> passes;
     passes.reserve(6);
     bool folding = o.const_fold || o.algebra;
     if (folding && o.copy_prop)
-        passes.push_back([&] { return fold_and_propagate(obj, o.const_fold, o.algebra, frame); });
+        passes.push_back({[&] { return fold_and_propagate(obj, o.const_fold, o.algebra, frame); }, true});
     else if (folding)
-        passes.push_back([&] { return fold_constants(obj, o.const_fold, o.algebra, frame); });
+        passes.push_back({[&] { return fold_constants(obj, o.const_fold, o.algebra, frame); }});
     else if (o.copy_prop)
-        passes.push_back([&] { return propagate_copies(obj); });
-    if (o.branches) passes.push_back([&] { return simplify_branches(obj); });
-    if (o.cse) passes.push_back([&] { return eliminate_common_subexpressions(obj); });
-    if (o.dead_code) passes.push_back([&] { return eliminate_dead_code(obj); });
-    if (o.hoist) passes.push_back([&] { return hoist_loop_invariants(obj); });
-    if (o.uniform_demotion) passes.push_back([&] { return demote_to_uniform(obj); });
-    size_t unchanged = 0;
-    for (size_t run = 0; unchanged < passes.size() && run < 32 * passes.size(); ++run)
-        unchanged = passes[run % passes.size()]() ? 0 : unchanged + 1;
+        passes.push_back({[&] { return propagate_copies(obj); }, true});
+    if (o.branches) passes.push_back({[&] { return simplify_branches(obj); }});
+    if (o.cse) passes.push_back({[&] { return eliminate_common_subexpressions(obj); }, true});
+    if (o.dead_code) passes.push_back({[&] { return eliminate_dead_code(obj); }});
+    if (o.hoist) passes.push_back({[&] { return hoist_loop_invariants(obj); }});
+    if (o.uniform_demotion) passes.push_back({[&] { return demote_to_uniform(obj); }, false, true});
+    std::vector<uint8_t> due(passes.size(), 1);
+    size_t pending = passes.size();
+    for (size_t k = 0, runs = 0; pending > 0 && runs < 32 * passes.size(); k = (k + 1) % passes.size()) {
+        if (!due[k]) continue;
+        due[k] = 0, --pending, ++runs;
+        if (!passes[k].run()) continue;
+        for (size_t j = 0; j < passes.size(); ++j) {
+            bool enabled = passes[k].changes_only_storage ? passes[j].reads_storage && j != k : true;
+            if (enabled && !due[j]) due[j] = 1, ++pending;
+        }
+    }
     // Fusion and coalescing last: a madd hides a multiply from folding and
     // CSE, and coalesced temporaries are multiply written, which the other
     // passes leave alone.

@@ -58,7 +58,7 @@ bool ShaderMaster::find_strip_safe() const {
     for (size_t pc = 0; pc < ops_.size(); ++pc) {
         switch (ops_[pc].kind) {
         case K::Kernel: case K::Missing:
-            if (!op_traits(object_, object_.code[pc]).pointwise) return false;
+            if (!op_traits(object_.code[pc]).pointwise) return false;
             break;
         case K::Illuminance: case K::Illuminate: case K::Solar: case K::Gather: return false;
         case K::If: case K::Loop: case K::Break: case K::Continue: case K::FunctionCall: case K::Return: break;

@@ -104,6 +104,8 @@ void ShaderInstance::specialize(FrameQueries frame, const OptimizeOptions& optio
     key += "passes:" + options.signature();
     auto make = [&] {
         ShaderObject obj = master_->unfused();
+        // Room for the constants that folding adds, so that each does not move every symbol.
+        obj.symbols.reserve(obj.symbols.size() + folded.size() + 16);
         for (auto& [symbol, value] : folded) {
             int k = constant_symbol(obj, obj.symbols[size_t(symbol)].type, value);
             for (Instruction& ins : obj.code)
