@@ -11,6 +11,8 @@
 #include "code_edit.h"
 #include "optimize.h"
 
+#include <algorithm>
+
 
 namespace sheen {
 
@@ -109,8 +111,15 @@ bool forward_copies(ShaderObject& obj, Fold&& fold) {
     return changed;
 }
 
+bool copies_a_temporary(const ShaderObject& obj, const Instruction& ins) {
+    return is_copy(obj, ins) && obj.symbols[size_t(ins.args[1])].kind == SymbolKind::Temp;
+}
+
 // `op t ...; assign x t` -> `op x ...`.
 bool write_through(ShaderObject& obj) {
+    // Optimized code has few copies left, often none: then there is nothing to count.
+    if (std::none_of(obj.code.begin(), obj.code.end(), [&](const Instruction& ins) { return copies_a_temporary(obj, ins); }))
+        return false;
     std::vector<uint8_t> start = region_starts(obj);
     SymbolUses uses = count_uses(obj);
     CodeEdit edit(obj);
@@ -127,7 +136,8 @@ bool write_through(ShaderObject& obj) {
             continue;
         // The copy out of t must be its next use, in the same region.
         int k = next_use_in_region(obj, start, pc, t);
-        if (k < 0 || edit.removed(k) || !is_copy(obj, obj.code[size_t(k)]) || obj.code[size_t(k)].args[1] != t) continue;
+        if (k < 0 || edit.removed(k) || !copies_a_temporary(obj, obj.code[size_t(k)]) || obj.code[size_t(k)].args[1] != t)
+            continue;
         int x = obj.code[size_t(k)].args[0];
         if (obj.symbols[size_t(x)].storage == Storage::Uniform && st.storage == Storage::Varying) continue;
         // Nothing between the def and the copy may touch x. The def may read
@@ -153,6 +163,10 @@ bool write_through(ShaderObject& obj) {
 // anything after it) holds that constant wherever it is read after: those
 // reads read the constant, across regions too.
 bool forward_single_constants(ShaderObject& obj) {
+    auto assigns_constant = [&](const Instruction& ins) {
+        return is_copy(obj, ins) && obj.symbols[size_t(ins.args[1])].kind == SymbolKind::Const;
+    };
+    if (std::none_of(obj.code.begin() + obj.main_begin, obj.code.end(), assigns_constant)) return false;
     SymbolUses uses = count_uses(obj);
     std::vector<int> constant_of(obj.symbols.size(), -1), written_at(obj.symbols.size(), -1);
     bool any = false;
@@ -163,10 +177,9 @@ bool forward_single_constants(ShaderObject& obj) {
             pc = end;
             continue;
         }
-        if (is_copy(obj, ins)) {
+        if (assigns_constant(ins)) {
             int x = ins.args[0], k = ins.args[1];
-            const Symbol& sx = obj.symbols[size_t(x)];
-            if (obj.symbols[size_t(k)].kind == SymbolKind::Const && !observable(sx) && uses.writes[size_t(x)] == 1)
+            if (!observable(obj.symbols[size_t(x)]) && uses.writes[size_t(x)] == 1)
                 constant_of[size_t(x)] = k, written_at[size_t(x)] = pc, any = true;
         }
         ++pc;

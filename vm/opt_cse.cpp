@@ -30,9 +30,18 @@ bool reads(const Instruction& ins, int sym) { return std::find(ins.args.begin() 
 bool eliminate_common_subexpressions(ShaderObject& obj) {
     std::vector<uint8_t> start = region_starts(obj);
     std::vector<Available> available;  // few per region: a plain list
+    // Per symbol: how many available entries read or hold it, so that a
+    // write of a symbol none names (most results are fresh) skips the list.
+    std::vector<int> named(obj.symbols.size(), 0);
+    auto name_all = [&](const Available& a, int d) {
+        for (int sym : obj.code[a.pc].args) named[size_t(sym)] += d;
+    };
     bool changed = false;
     for (size_t pc = 0; pc < obj.code.size(); ++pc) {
-        if (start[pc]) available.clear();
+        if (start[pc]) {
+            for (const Available& a : available) name_all(a, -1);
+            available.clear();
+        }
         Instruction& ins = obj.code[pc];
         OpTraits traits = op_traits(ins);
         bool candidate = traits.repeatable && traits.whole_write && ins.op != Op::assign() &&
@@ -54,9 +63,17 @@ bool eliminate_common_subexpressions(ShaderObject& obj) {
         for (size_t i = 0; i < ins.args.size(); ++i) {
             if (!ins.writes(i)) continue;
             int w = ins.args[i];
-            std::erase_if(available, [&](const Available& a) { return a.symbol == w || reads(obj.code[a.pc], w); });
+            if (named[size_t(w)] == 0) continue;
+            std::erase_if(available, [&](const Available& a) {
+                bool stale = a.symbol == w || reads(obj.code[a.pc], w);
+                if (stale) name_all(a, -1);
+                return stale;
+            });
         }
-        if (candidate && !reads(ins, ins.args[0])) available.push_back({pc, ins.args[0]});
+        if (candidate && !reads(ins, ins.args[0])) {
+            available.push_back({pc, ins.args[0]});
+            name_all(available.back(), +1);
+        }
     }
     return changed;
 }
