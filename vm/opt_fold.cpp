@@ -19,7 +19,7 @@ namespace {
 // and rendererinfo() answers when a host gives them.
 class FoldServices : public KernelServices {
 public:
-    explicit FoldServices(FrameQueries frame, const std::string& shader) : frame_(frame), shader_(intern(shader)) {}
+    explicit FoldServices(FrameQueries frame, const std::string& shader) : frame_(frame), shader_(shader) {}
     bool failed = false;
     bool found = false;  // the host answered the query
 
@@ -30,7 +30,7 @@ public:
     const Arg* global(std::string_view) override { return failed = true, nullptr; }
     float random01() override { return failed = true, 0.f; }
     void warning(const KernelContext&, const std::string&) override { failed = true; }
-    ustring shader_name() override { return shader_; }
+    ustring shader_name() override { return intern(shader_); }  // rarely asked: interned then
     bool query(std::string_view kind, ustring name, TypeDesc type, float* floats, ustring* strings) override {
         if (!frame_.host || (kind != "option" && kind != "rendererinfo")) return failed = true, false;
         HostValue v;
@@ -40,7 +40,7 @@ public:
 
 private:
     FrameQueries frame_;
-    ustring shader_;
+    const std::string& shader_;
 };
 
 bool frame_query(const Instruction& ins) { return ins.op == "option" || ins.op == "rendererinfo"; }
@@ -55,25 +55,33 @@ bool evaluate(const ShaderObject& obj, const Instruction& ins, FrameQueries fram
     Kernel kernel = KernelTable::standard().find(ins.op.name(), types);
     if (!kernel) return false;
     size_t n = ins.args.size();
-    std::vector<std::vector<float>> floats(n);
-    std::vector<std::vector<ustring>> strings(n);
+    // Every operand's one point, in two flat buffers: operand i's values
+    // start at offset[i] in the buffer of its kind.
     std::vector<Arg> args(n);
+    std::vector<size_t> offset(n);
+    size_t nfloats = 0, nstrings = 0;
     for (size_t i = 0; i < n; ++i) {
         const Symbol& s = obj.symbols[size_t(ins.args[i])];
         Arg& a = args[i];
         a.type = s.type;
         a.comps = s.type.components();
         a.elements = std::max(1, s.type.arraylen);
-        if (s.type.base == BaseType::String) {  // string arrays too
-            strings[i].assign(size_t(a.elements), intern(""));
-            for (size_t e = 0; e < s.value.strings.size() && e < strings[i].size(); ++e)
-                strings[i][e] = intern(s.value.strings[e]);
-            a.s = strings[i].data();
+        size_t& total = s.type.base == BaseType::String ? nstrings : nfloats;  // string arrays too
+        offset[i] = total;
+        total += s.type.base == BaseType::String ? size_t(a.elements) : size_t(a.elements * a.comps);
+    }
+    std::vector<float> floats(nfloats, 0.f);
+    std::vector<ustring> strings(nstrings, intern(""));
+    for (size_t i = 0; i < n; ++i) {
+        const Symbol& s = obj.symbols[size_t(ins.args[i])];
+        Arg& a = args[i];
+        if (s.type.base == BaseType::String) {
+            a.s = strings.data() + offset[i];
+            for (size_t e = 0; e < s.value.strings.size() && e < size_t(a.elements); ++e) a.s[e] = intern(s.value.strings[e]);
         } else {
-            floats[i].assign(size_t(a.elements * a.comps), 0.f);
-            if (!ins.writes(i)) std::copy_n(s.value.floats.begin(), std::min(s.value.floats.size(), floats[i].size()),
-                                            floats[i].begin());
-            a.f = floats[i].data();
+            a.f = floats.data() + offset[i];
+            if (!ins.writes(i))
+                std::copy_n(s.value.floats.begin(), std::min(s.value.floats.size(), size_t(a.elements * a.comps)), a.f);
         }
     }
     FoldServices services(frame, obj.name);
@@ -90,8 +98,12 @@ bool evaluate(const ShaderObject& obj, const Instruction& ins, FrameQueries fram
         if (!ins.writes(i)) continue;
         if (i > 0 && frame_query(ins) && !services.found) continue;  // left as it was
         ConstValue v;
-        for (ustring s : strings[i]) v.strings.push_back(*s);
-        v.floats = floats[i];
+        const Arg& a = args[i];
+        if (a.type.base == BaseType::String) {
+            for (int e = 0; e < a.elements; ++e) v.strings.push_back(*a.s[e]);
+        } else {
+            v.floats.assign(a.f, a.f + a.elements * a.comps);
+        }
         // NaN and Inf stay computed at run time, where debugnan can report them.
         if (!std::all_of(v.floats.begin(), v.floats.end(), [](float f) { return std::isfinite(f); })) return false;
         results.emplace_back(i, std::move(v));
