@@ -4,8 +4,9 @@
 // sanitizer report is a bug. A shader that compiles must also survive the
 // object-file round trip, and must shade a small grid the same at -O0 as
 // at -O2 with its instance specialized (a differential check of the
-// optimizer: a difference aborts), and the same again in strips of one
-// point (a check of strip-mining: a difference in any bit aborts).
+// optimizer: a difference aborts), with the parameters' defaults and with
+// other values, and the same again in strips of one point (a check of
+// strip-mining: a difference in any bit aborts).
 #include "compile.h"
 #include "execute.h"
 #include "roundtrip.h"
@@ -19,6 +20,8 @@
 #include <cstring>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -109,6 +112,51 @@ void check_strips(const ShaderInstance& instance, const Shaded& one_pass, Silent
     }
 }
 
+// Every uniform numeric input parameter with a constant default (in the
+// -O0 object), bound to that default scaled and shifted: values other than
+// the defaults, which specialization folds or, when the code only computes
+// with them, shares code for (vm/arithmetic_params.cpp).
+std::vector<std::pair<std::string, std::vector<float>>> shifted_values(const ShaderObject& plain) {
+    std::vector<std::pair<std::string, std::vector<float>>> values;
+    for (const Symbol& s : plain.symbols) {
+        if (s.kind != SymbolKind::Param || s.output || s.storage != Storage::Uniform || s.type.is_string() ||
+            s.has_init_code() || !s.space.empty() || s.value.floats.empty())
+            continue;
+        std::vector<float> v = s.value.floats;
+        for (float& f : v) f = f * 1.5f + 0.25f;
+        values.emplace_back(s.name, std::move(v));
+    }
+    return values;
+}
+
+// False if the instance does not take the values (a count that does not match, say).
+bool bind_values(ShaderInstance& instance, const std::vector<std::pair<std::string, std::vector<float>>>& values) {
+    try {
+        for (const auto& [name, v] : values) instance.set_param(name, v);
+    } catch (const UsageError&) {
+        return false;
+    }
+    return true;
+}
+
+// Outputs of the -O0 reference and of the -O2 specialized instance must agree.
+void compare_outputs(const ShaderObject& plain, const ShaderInstance& reference, const ShaderInstance& specialized,
+                     const char* what) {
+    SilentHost host;
+    Shaded a = shade(reference, host), b = shade(specialized, host);
+    if (!a.ok || !b.ok) return;  // errors and budget stops may fall at other points
+    check_strips(specialized, b, host);
+    for (const Symbol& s : plain.symbols) {
+        if (s.kind != SymbolKind::Global && !(s.kind == SymbolKind::Param && s.output)) continue;
+        const Arg *va = a.exec->value(s.name), *vb = b.exec->value(s.name);
+        if (!va || !vb || !(va->type == vb->type)) continue;
+        if (!same_values(*va, *vb)) {
+            std::fprintf(stderr, "-O0 and -O2 (specialized, %s) give different values of %s\n", what, s.name.c_str());
+            std::abort();
+        }
+    }
+}
+
 void check_optimizer(const std::string& text, const ShaderObject& optimized) {
     SourceManager sources;
     std::ostringstream messages;
@@ -120,22 +168,18 @@ void check_optimizer(const std::string& text, const ShaderObject& optimized) {
         std::fprintf(stderr, "compiles at -O2 but not at -O0\n");
         std::abort();
     }
-    ShaderInstance reference(std::make_shared<const ShaderMaster>(*plain));
-    ShaderInstance specialized(std::make_shared<const ShaderMaster>(optimized));
+    auto plain_master = std::make_shared<const ShaderMaster>(*plain);
+    auto optimized_master = std::make_shared<const ShaderMaster>(optimized);
+    ShaderInstance reference(plain_master), specialized(optimized_master);
     specialized.specialize();
-    SilentHost host;
-    Shaded a = shade(reference, host), b = shade(specialized, host);
-    if (!a.ok || !b.ok) return;  // errors and budget stops may fall at other points
-    check_strips(specialized, b, host);
-    for (const Symbol& s : plain->symbols) {
-        if (s.kind != SymbolKind::Global && !(s.kind == SymbolKind::Param && s.output)) continue;
-        const Arg *va = a.exec->value(s.name), *vb = b.exec->value(s.name);
-        if (!va || !vb || !(va->type == vb->type)) continue;
-        if (!same_values(*va, *vb)) {
-            std::fprintf(stderr, "-O0 and -O2 (specialized) give different values of %s\n", s.name.c_str());
-            std::abort();
-        }
-    }
+    compare_outputs(*plain, reference, specialized, "defaults");
+    // Other values, specialized from the same master: an instance that
+    // shares the defaults' code must read its own values.
+    ShaderInstance shifted_reference(plain_master), shifted(optimized_master);
+    auto values = shifted_values(*plain);
+    if (values.empty() || !bind_values(shifted_reference, values) || !bind_values(shifted, values)) return;
+    shifted.specialize();
+    compare_outputs(*plain, shifted_reference, shifted, "other values");
 }
 
 }  // namespace
