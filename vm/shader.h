@@ -74,6 +74,9 @@ public:
     // Whether a parameter is arithmetic-only (arithmetic_only_params() in
     // optimize.h, found in the unfused code). Thread-safe.
     bool arithmetic_only(int symbol) const;
+    // Whether an instruction outside a parameter's own init code writes it
+    // (then it is never folded). Found with unfused(); thread-safe.
+    bool written_by_code(int symbol) const;
 
 private:
     ShaderObject object_;
@@ -85,7 +88,7 @@ private:
     mutable std::map<std::string, std::shared_ptr<const ShaderMaster>> cache_;
     mutable std::once_flag unfused_once_;
     mutable ShaderObject unfused_;
-    mutable std::vector<uint8_t> arithmetic_only_;  // per symbol, with unfused_
+    mutable std::vector<uint8_t> arithmetic_only_, written_by_code_;  // per symbol, with unfused_
 
     void find_cleared();
     bool find_strip_safe() const;

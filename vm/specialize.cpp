@@ -20,16 +20,19 @@ namespace sheen {
 
 namespace {
 
-// Whether any instruction outside the parameter's own init code writes it.
-bool written_by_code(const ShaderObject& obj, int symbol) {
-    const Symbol& p = obj.symbols[size_t(symbol)];
+// Per symbol: 1 for a parameter that an instruction outside its own init code writes.
+std::vector<uint8_t> params_written_by_code(const ShaderObject& obj) {
+    std::vector<uint8_t> written(obj.symbols.size(), 0);
     for (int pc = 0; pc < int(obj.code.size()); ++pc) {
-        if (p.has_init_code() && pc >= p.init_begin && pc < p.init_end) continue;
         const Instruction& ins = obj.code[size_t(pc)];
-        for (size_t i = 0; i < ins.args.size(); ++i)
-            if (ins.writes(i) && ins.args[i] == symbol) return true;
+        for (size_t i = 0; i < ins.args.size(); ++i) {
+            if (!ins.writes(i)) continue;
+            const Symbol& p = obj.symbols[size_t(ins.args[i])];
+            if (p.kind == SymbolKind::Param && !(p.has_init_code() && pc >= p.init_begin && pc < p.init_end))
+                written[size_t(ins.args[i])] = 1;
+        }
     }
-    return false;
+    return written;
 }
 
 // The parameter's value if it can be folded.
@@ -37,7 +40,7 @@ const ConstValue* foldable_value(const ShaderInstance& inst, int symbol, ConstVa
     const ShaderObject& obj = inst.master().object();
     const Symbol& p = obj.symbols[size_t(symbol)];
     if (p.kind != SymbolKind::Param || p.output || p.storage != Storage::Uniform) return nullptr;
-    if (written_by_code(obj, symbol)) return nullptr;
+    if (inst.master().written_by_code(symbol)) return nullptr;
     if (const ParamValue* v = inst.bound(symbol)) {
         if (v->varying) return nullptr;
         scratch.floats = v->floats;
@@ -135,6 +138,7 @@ const ShaderObject& ShaderMaster::unfused() const {
         unfused_ = object_;
         unfuse(unfused_);
         arithmetic_only_ = arithmetic_only_params(unfused_);
+        written_by_code_ = params_written_by_code(unfused_);
     });
     return unfused_;
 }
@@ -142,6 +146,11 @@ const ShaderObject& ShaderMaster::unfused() const {
 bool ShaderMaster::arithmetic_only(int symbol) const {
     unfused();
     return arithmetic_only_[size_t(symbol)] != 0;
+}
+
+bool ShaderMaster::written_by_code(int symbol) const {
+    unfused();
+    return written_by_code_[size_t(symbol)] != 0;
 }
 
 size_t ShaderMaster::specializations() const {
