@@ -2,10 +2,10 @@
 // what it saves. Side by side in one run, for the standard plastic (with
 // Ks = 0) and the course notes' expensive (bake pass off, the seed scene's
 // values): specializing values whose code is not made yet (the optimizer
-// runs), new values that share code already made (Kd is only computed
-// with), values already seen (a cache hit), and shading one 32x32 and one
-// 64x64 grid with the specialized and the unspecialized code.
-// docs/optimizer.md quotes the figures.
+// runs), new values that share code already made (Kd is shareable), values
+// already seen (a cache hit), and shading one 32x32 and one 64x64 grid with
+// the specialized and the unspecialized code. docs/optimizer.md quotes the
+// figures.
 #include "execute.h"
 #include "grid.h"
 #include "host.h"
@@ -68,8 +68,8 @@ void BM_SpecializeNewCode(benchmark::State& state, std::string shader) {
     }
 }
 
-// New values: each iteration binds a Kd not seen before. Kd is only
-// computed with (arithmetic_only_params), so these instances share the
+// New values: each iteration binds a Kd not seen before. Kd is
+// shareable (shareable_params), so these instances share the
 // code the first one made: what is timed is finding that out. A master
 // keeps every specialization it made, and a few distinct values still get
 // their own (0 and 1), so every kValuesPerMaster values the run starts over

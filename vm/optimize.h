@@ -55,15 +55,16 @@ void unfuse(ShaderObject&);
 // of a master's code, to unfuse it once rather than once per specialization.
 void optimize_unfused(ShaderObject&, const OptimizeOptions&, FrameQueries frame = {});
 
-// Per symbol, 1 for a uniform float or triple parameter (not an output)
-// whose value no pass can act on but through the algebra identities, which
-// look for a constant that is 0 or 1 in every component: everything computed
-// from it by add, sub, mul, div, neg, madd and assign is read only by those
-// ops and by ops that never fold (lights, textures, printf), never by a
-// control instruction or a foldable built-in. Specialization leaves such a
-// parameter unfolded when its value has no component 0 or 1, so that
-// instances that differ only in it share one specialized code.
-std::vector<uint8_t> arithmetic_only_params(const ShaderObject&);
+// Per symbol, 1 for a shareable parameter: a uniform float or triple (not
+// an array, not an output) that folding would remove no instruction for,
+// but through the algebra identities, which look for a constant 0 or 1 in
+// every component. Every instruction that reads it never folds (lights,
+// textures, printf) or also reads a value that never becomes a constant (a
+// global, a light's result, what is computed from those); none is a
+// control instruction. Specialization leaves such a parameter unfolded when
+// its value has no component 0 or 1, so that instances that differ only in
+// it share one specialized code.
+std::vector<uint8_t> shareable_params(const ShaderObject&);
 
 // The passes, for tests and for optimize(). Each returns whether it changed
 // the code. Passes keep the code valid: jumps, extents and init ranges stay

@@ -71,9 +71,9 @@ public:
     // The code in the form the optimizer's passes take (see unfuse() in
     // optimize.h), made once, at the first specialization. Thread-safe.
     const ShaderObject& unfused() const;
-    // Whether a parameter is arithmetic-only (arithmetic_only_params() in
+    // Whether a parameter is shareable (shareable_params() in
     // optimize.h, found in the unfused code). Thread-safe.
-    bool arithmetic_only(int symbol) const;
+    bool shareable(int symbol) const;
     // Whether an instruction outside a parameter's own init code writes it
     // (then it is never folded). Found with unfused(); thread-safe.
     bool written_by_code(int symbol) const;
@@ -88,7 +88,7 @@ private:
     mutable std::map<std::string, std::shared_ptr<const ShaderMaster>> cache_;
     mutable std::once_flag unfused_once_;
     mutable ShaderObject unfused_;
-    mutable std::vector<uint8_t> arithmetic_only_, written_by_code_;  // per symbol, with unfused_
+    mutable std::vector<uint8_t> shareable_, written_by_code_;  // per symbol, with unfused_
 
     void find_cleared();
     bool find_strip_safe() const;
@@ -126,10 +126,10 @@ public:
     // they decide and the work whose results are no longer used, and
     // recomputes the needs. Varying parameters, parameters bound to
     // per-point values, and defaults computed by init code or given in a
-    // named space are not folded, nor are parameters the code only computes
-    // with (arithmetic_only_params in optimize.h) bound to a finite value
-    // without a component 0 or 1: instances that differ only in those share
-    // one specialized code. With `frame`, option() and rendererinfo() calls
+    // named space are not folded, nor are shareable parameters
+    // (shareable_params in optimize.h) bound to a finite value without a
+    // component 0 or 1: instances that differ only in those share one
+    // specialized code. With `frame`, option() and rendererinfo() calls
     // fold too. Setting a parameter afterwards undoes it.
     void specialize(FrameQueries frame = {}, const OptimizeOptions& options = OptimizeOptions::level(2));
     bool specialized() const { return runnable_ != nullptr; }

@@ -3,9 +3,10 @@
 // then shrinks. The result is cached in the master under a key made of the
 // folded values (and of the frame's answers to the option() and
 // rendererinfo() calls the code makes), so instances that bind the same
-// values share one specialized master. A parameter the code only computes
-// with (arithmetic_only_params) stays a parameter unless its value is 0 or
-// 1 somewhere, so instances that differ only in such values share one too.
+// values share one specialized master. A shareable parameter (one folding
+// would remove no instruction for: shareable_params) stays a parameter
+// unless its value is 0 or 1 somewhere, so instances that differ only in
+// such values share one too.
 #include "code_edit.h"
 #include "host.h"
 #include "optimize.h"
@@ -95,7 +96,7 @@ void ShaderInstance::specialize(FrameQueries frame, const OptimizeOptions& optio
         ConstValue scratch;
         const ConstValue* v = foldable_value(*this, int(i), scratch);
         if (!v) continue;
-        if (master_->arithmetic_only(int(i)) && !special_number(*v)) {
+        if (master_->shareable(int(i)) && !special_number(*v)) {
             // Left a parameter: the code is the same for all such values.
             key += std::to_string(i) + ":*;";
             continue;
@@ -137,15 +138,15 @@ const ShaderObject& ShaderMaster::unfused() const {
     std::call_once(unfused_once_, [this] {
         unfused_ = object_;
         unfuse(unfused_);
-        arithmetic_only_ = arithmetic_only_params(unfused_);
+        shareable_ = shareable_params(unfused_);
         written_by_code_ = params_written_by_code(unfused_);
     });
     return unfused_;
 }
 
-bool ShaderMaster::arithmetic_only(int symbol) const {
+bool ShaderMaster::shareable(int symbol) const {
     unfused();
-    return arithmetic_only_[size_t(symbol)] != 0;
+    return shareable_[size_t(symbol)] != 0;
 }
 
 bool ShaderMaster::written_by_code(int symbol) const {

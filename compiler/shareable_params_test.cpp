@@ -1,5 +1,5 @@
-// Arithmetic-only parameters (arithmetic_only_params in vm/optimize.h) and
-// the specialized code that instances differing only in them share.
+// Shareable parameters (shareable_params in vm/optimize.h) and the
+// specialized code that instances differing only in them share.
 #include "compile_testing.h"
 #include "execute.h"
 #include "grid.h"
@@ -23,21 +23,43 @@ std::shared_ptr<const ShaderMaster> master_of(const std::string& source) {
     return std::make_shared<const ShaderMaster>(obj);
 }
 
-bool arithmetic_only(const ShaderMaster& m, const char* param) {
+bool shareable(const ShaderMaster& m, const char* param) {
     int symbol = m.param(param);
     EXPECT_GE(symbol, 0) << param;
-    return symbol >= 0 && arithmetic_only_params(m.unfused())[size_t(symbol)] != 0;
+    return symbol >= 0 && shareable_params(m.unfused())[size_t(symbol)] != 0;
 }
 
-TEST(ArithmeticOnlyParams, WhatDecidesAndWhatIsOnlyComputedWith) {
+TEST(ShareableParams, WhatFoldingWouldNotShrinkIsShared) {
+    // Shareable: everything that reads the parameter also reads a value no
+    // specialization makes constant (a global, a light's result, what is
+    // computed from those), or never folds. Folding it would remove nothing.
     auto m = master_of(R"(
-surface t(float scale = 0.5; float offset = 0.25; float rough = 0.2;
-          float gate = 0.5; float root = 4; float chained = 3; float looped = 2;
-          float index = 1; float reused = 0.5; color tint = color(0.2, 0.3, 0.4);
-          float widths[2] = {1, 2}; string map = ""; output float copy = 0) {
+surface t(float scale = 0.5; float offset = 0.25; float rough = 0.2; float exponent = 8;
+          float threshold = 0.5; float eta = 1.3; color tint = color(0.2, 0.3, 0.4)) {
     normal Nf = faceforward(normalize(N), I);
-    color c = tint * scale * diffuse(Nf) + offset;   /* arithmetic, then a light result */
-    c += specular(Nf, -normalize(I), rough);        /* data for a built-in that never folds */
+    color c = tint * (scale * diffuse(Nf)) + offset;   /* with a light's result, and after it */
+    c += specular(Nf, -normalize(I), rough);          /* data for a built-in that never folds */
+    c += pow(max(0, -normalize(I) . Nf), exponent);   /* pow of a per-point value */
+    if (u * threshold > 0.5) c *= 2;                 /* a per-point condition */
+    float kr, kt;
+    fresnel(normalize(I), Nf, eta, kr, kt);          /* with per-point vectors */
+    Ci = c + kr;
+})");
+    for (const char* p : {"scale", "offset", "rough", "exponent", "threshold", "eta", "tint"})
+        EXPECT_TRUE(shareable(*m, p)) << p;
+}
+
+TEST(ShareableParams, WhatFoldingWouldShrinkIsNotShared) {
+    // Not shareable: something that reads the parameter could fold or decide
+    // once it is a constant (it reads only constants, parameters and what is
+    // computed from them, or the frame's answers), or it is a control
+    // instruction, or the parameter is not a plain uniform number.
+    auto m = master_of(R"(
+surface t(float gate = 0.5; float root = 4; float chained = 3; float looped = 2;
+          float index = 1; float reused = 0.5; float sharpness = 8; float by_pass = 2;
+          float Kr = 0.5; color reflcolor = 1;
+          float widths[2] = {1, 2}; string map = ""; output float copy = 0) {
+    color c = Cs;
     if (gate > 0.25) c *= 2;                       /* a condition */
     c += sqrt(root);                               /* a fold would compute with it */
     float k = chained * 2 + 1;
@@ -45,23 +67,18 @@ surface t(float scale = 0.5; float offset = 0.25; float rough = 0.2;
     float i;
     for (i = 0; i < looped; i += 1) c += 0.125;    /* a loop condition */
     c += widths[index];                            /* an array index */
-    copy = reused * 2;
-    c += copy;                                     /* through an output parameter, still arithmetic */
+    copy = reused * 2;                             /* uniform arithmetic folding removes */
+    c += copy;
+    c += pow(v, 1 / sharpness);                    /* 1/sharpness folds */
+    c += Kr * reflcolor * u;                       /* Kr * reflcolor folds */
+    float pass = 0;
+    option("user:pass", pass);
+    if (pass * by_pass > 1) c += 1;                /* decided with the frame's answer */
     Ci = c;
 })");
-    EXPECT_TRUE(arithmetic_only(*m, "scale"));
-    EXPECT_TRUE(arithmetic_only(*m, "offset"));
-    EXPECT_TRUE(arithmetic_only(*m, "rough"));
-    EXPECT_TRUE(arithmetic_only(*m, "tint"));
-    EXPECT_TRUE(arithmetic_only(*m, "reused"));
-    EXPECT_FALSE(arithmetic_only(*m, "gate"));
-    EXPECT_FALSE(arithmetic_only(*m, "root"));
-    EXPECT_FALSE(arithmetic_only(*m, "chained"));
-    EXPECT_FALSE(arithmetic_only(*m, "looped"));
-    EXPECT_FALSE(arithmetic_only(*m, "index"));
-    EXPECT_FALSE(arithmetic_only(*m, "widths"));  // arrays are always folded
-    EXPECT_FALSE(arithmetic_only(*m, "map"));     // and strings
-    EXPECT_FALSE(arithmetic_only(*m, "copy"));    // outputs are never folded
+    for (const char* p : {"gate", "root", "chained", "looped", "index", "reused", "sharpness", "by_pass", "Kr",
+                          "reflcolor", "widths", "map", "copy"})
+        EXPECT_FALSE(shareable(*m, p)) << p;
 }
 
 // Ci at every point of a 5x4 grid.
@@ -78,7 +95,7 @@ std::vector<uint32_t> shade_bits(const ShaderInstance& inst) {
     return bits;
 }
 
-TEST(ArithmeticOnlyParams, InstancesThatDifferInThemShareOneSpecialization) {
+TEST(ShareableParams, InstancesThatDifferInThemShareOneSpecialization) {
     const char* src = R"(
 surface t(float Kd = 0.5; float Ks = 0.5; float mode = 0) {
     color c = Kd * Cs * (u + 0.25) + Ks * v;
@@ -124,7 +141,7 @@ surface t(float Kd = 0.5; float Ks = 0.5; float mode = 0) {
     EXPECT_EQ(m->specializations(), 5u);
 }
 
-TEST(ArithmeticOnlyParams, NonFiniteValuesAreFoldedExactly) {
+TEST(ShareableParams, NonFiniteValuesAreFoldedExactly) {
     auto m = master_of("surface t(float Kd = 0.5) { Ci = Kd * Cs; }");
     ShaderInstance inf(m), nan(m), finite(m);
     inf.set_param("Kd", std::vector<float>{std::numeric_limits<float>::infinity()});
