@@ -32,7 +32,7 @@ endforeach()
 add_custom_target(bench_shaders DEPENDS ${bench_objects})
 
 add_executable(sheen_bench bench_shaders.cpp native_kernels.cpp)
-target_link_libraries(sheen_bench PRIVATE sheen_vm sheen_shadeops benchmark::benchmark fmt::fmt)
+target_link_libraries(sheen_bench PRIVATE sheen_vm sheen_shadeops benchmark::benchmark fmt::fmt CLI11::CLI11)
 target_compile_definitions(sheen_bench PRIVATE SHEEN_BENCH_SLO_DIR="${bench_slo_dir}")
 add_dependencies(sheen_bench bench_shaders)
 # The native reference loops: AVX2 with FMA units but no FMA contraction, so

@@ -12,12 +12,14 @@
 #include "native_kernels.h"
 #include "shader.h"
 
+#include <CLI/CLI.hpp>
 #include <benchmark/benchmark.h>
 #include <hwy/highway.h>
 #include <fmt/format.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
@@ -108,7 +110,9 @@ double max_difference(const Arg& ci, const std::vector<float>& native, int n) {
 }
 
 // The instances are specialized, as a renderer's are once bound: the native
-// versions have the default parameter values as constants too.
+// versions have the default parameter values as constants; the specialized
+// code folds those whose folding removes an instruction (docs/optimizer.md,
+// "Shared code").
 void interpreted(benchmark::State& state, std::string object, Size size, ShadingOptions options) {
     ShaderInstance instance(load(object));
     instance.specialize();
@@ -216,17 +220,23 @@ void check_outputs() {
                     : __builtin_cpu_supports("avx2") ? "AVX2" : "SSE2");
 }
 
-// Takes --strip_points=N out of the arguments, for Google Benchmark not to see it.
+// Takes --strip_points N (or =N) out of the arguments; the others, which
+// are Google Benchmark's (--help among them), stay in argv for it.
 ShadingOptions strip_options(int& argc, char** argv) {
     ShadingOptions options;
-    const std::string flag = "--strip_points=";
-    int kept = 1;
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        if (arg.rfind(flag, 0) == 0) options.strip_points = std::stoi(arg.substr(flag.size()));
-        else argv[kept++] = argv[i];
+    CLI::App app;
+    app.allow_extras();
+    app.set_help_flag();
+    app.add_option("--strip_points", options.strip_points, "strip size of the interp runs");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        std::exit(app.exit(e));
     }
-    argc = kept;
+    static std::vector<std::string> kept;  // argv points into it
+    kept = app.remaining();
+    argc = 1;
+    for (std::string& arg : kept) argv[argc++] = arg.data();
     return options;
 }
 

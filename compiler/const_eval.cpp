@@ -25,13 +25,10 @@ constexpr uint32_t kSceneDependent =
     kNotConstant | kQueriesHost | kCallsLights | kUsesTextures | kTracesRays | kSideEffects | kNeedsDerivatives;
 
 bool foldable(const ShaderObject& obj, int begin, int end, int target) {
-    const auto& reg = BuiltinRegistry::standard();
     for (int pc = begin; pc < end; ++pc) {
         const Instruction& ins = obj.code[size_t(pc)];
-        if (ins.op == "loop" || ins.op == "functioncall" || ins.op == "illuminance" || ins.op == "illuminate" ||
-            ins.op == "solar" || ins.op == "gather" || ins.op == "break" || ins.op == "continue" || ins.op == "return")
-            return false;
-        if (const Builtin* b = reg.find(ins.op.name()); b && b->any_has(kSceneDependent)) return false;
+        // Control flow other than a plain if, and builtins that depend on the scene.
+        if ((ins.op.control() && ins.op != "if") || (ins.op.builtin_flags() & kSceneDependent)) return false;
         bool result_is_color = !ins.args.empty() && obj.symbols[size_t(ins.args[0])].type.is_color();
         for (size_t i = 0; i < ins.args.size(); ++i) {
             int sym = ins.args[i];

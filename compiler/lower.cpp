@@ -508,14 +508,12 @@ void Lowering::infer_storage() {
     // The checker rejects varying values stored into uniform variables in the
     // source; an inlined function can still do it with the arguments of one
     // call (an unqualified formal given a varying value).
-    const auto& reg = BuiltinRegistry::standard();
     for (const Instruction& ins : obj_.code) {
         bool varying_input = false;
         for (size_t i = 0; i < ins.args.size(); ++i)
             if (!ins.writes(i) && is_varying(ins.args[i])) varying_input = true;
-        const Builtin* b = reg.find(ins.op.name());
         // Message passing converts at run time, and reports failure by its result.
-        if (!varying_input || (b && b->any_has(kQueriesHost))) continue;
+        if (!varying_input || (ins.op.builtin_flags() & kQueriesHost)) continue;
         for (size_t i = 0; i < ins.args.size(); ++i) {
             const Symbol& sym = obj_.symbols[ins.args[i]];
             if (ins.writes(i) && sym.kind != SymbolKind::Temp && sym.storage == Storage::Uniform) {

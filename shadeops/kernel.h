@@ -49,6 +49,8 @@ struct Arg {
     float* f = nullptr;
     ustring* s = nullptr;
 
+    // Its planes: one per component of every element (per element for strings).
+    size_t planes() const { return size_t(elements) * size_t(type.base == BaseType::String ? 1 : comps); }
     // The plane (or, uniform, the single value) of one component.
     float* plane(int c, int e = 0) const { return f + size_t(e * comps + c) * size_t(npoints); }
     float& at(int c, int i, int e = 0) const { return plane(c, e)[varying ? i : 0]; }

@@ -69,6 +69,10 @@ inline bool hoistable(const ShaderObject& obj, const Instruction& ins) {
                         [&](int a) { return obj.symbols[size_t(a)].type.base == BaseType::String; });
 }
 
+// option() and rendererinfo(): host queries whose answers hold for a whole
+// frame, which const-fold folds when it is given the frame (FrameQueries).
+inline bool frame_query(const Instruction& ins) { return ins.op == "option" || ins.op == "rendererinfo"; }
+
 // Kernels that write only part of their result (an element, a component)
 // and keep the rest, so that their result's old value matters.
 inline bool partial_write(Op op) { return op.partial_write(); }

@@ -105,12 +105,6 @@ std::vector<float> corners(const Grid::Binding& b, const Grid::Rates& r, const s
     return out;
 }
 
-// The floats (or strings) an Arg holds.
-size_t stored(const Arg& a) {
-    size_t per_point = a.type.base == BaseType::String ? 1 : size_t(a.comps);
-    return size_t(a.elements) * size_t(a.npoints) * per_point;
-}
-
 // Every tile's first value: the host's point.
 template <class T>
 void host_values(const T* tiled, size_t count, T* out) {
@@ -154,10 +148,7 @@ void DerivativeTiles::build_tiles(const Grid& batch) {
     }
 }
 
-void DerivativeTiles::spread(const std::vector<float>& planes, float* out) const {
-    if (tiled_) repeat(planes, out);
-    else std::copy(planes.begin(), planes.end(), out);
-}
+void DerivativeTiles::spread(const std::vector<float>& planes, float* out) const { repeat(planes, out); }
 
 Mask DerivativeTiles::host_points(const Mask& m) {
     mask_bits_.assign(size_t(m.npoints), 0);
@@ -168,14 +159,14 @@ Mask DerivativeTiles::host_points(const Mask& m) {
 void DerivativeTiles::gather(const std::vector<Arg>& symbols) {
     size_t nf = 0, ns = 0;
     for (const Arg& a : symbols)
-        if (a.varying) (a.type.base == BaseType::String ? ns : nf) += stored(a) / kTile;
+        if (a.varying) (a.type.base == BaseType::String ? ns : nf) += a.planes() * size_t(a.npoints) / kTile;
     host_floats_.resize(nf);
     host_strings_.resize(ns);
     host_symbols_ = symbols;
     nf = ns = 0;
     for (Arg& h : host_symbols_) {
         if (!h.varying) continue;  // one value, shared with the run's storage
-        size_t count = stored(h) / kTile;
+        size_t count = h.planes() * size_t(h.npoints) / kTile;
         h.npoints /= kTilePoints;
         if (h.type.base == BaseType::String) {
             host_values(h.s, count, host_strings_.data() + ns);

@@ -41,8 +41,8 @@ public:
     // The points shaded for each of the host's: kTilePoints on tiles, else 1.
     int points_per_host_point() const { return tiled_ ? kTilePoints : 1; }
 
-    // Copies per-point values the host gave (component planes of its points)
-    // to the points shaded: on tiles, a point's value goes to its companions too.
+    // On tiles: copies per-point values the host gave (component planes of
+    // its points) to the points shaded, each point's value to its companions too.
     void spread(const std::vector<float>& planes, float* out) const;
     // The run mask of instruction pc: on tiles, an instruction with side
     // effects (printf, bake) runs for the host's points only.

@@ -35,10 +35,6 @@ void copy_planes(const T* src, size_t src_stride, T* dst, size_t dst_stride, siz
     for (size_t p = 0; p < planes; ++p) std::copy_n(src + p * src_stride, count, dst + p * dst_stride);
 }
 
-// The planes of a symbol's value: one per component of every element (per
-// element for strings).
-size_t planes(const Arg& a) { return size_t(a.elements) * size_t(a.type.base == BaseType::String ? 1 : a.comps); }
-
 }  // namespace
 
 Execution::Execution(const ShaderInstance& instance, ShadingHost& host, ShadingOptions options)
@@ -81,7 +77,7 @@ void Execution::lay_out_grid(int points) {
     size_t nf = 0, ns = 0;
     for (int i : grid_symbols_) {
         const Arg& a = symbols_[size_t(i)];
-        (a.type.base == BaseType::String ? ns : nf) += planes(a);
+        (a.type.base == BaseType::String ? ns : nf) += a.planes();
     }
     grid_floats_.assign(nf * size_t(points), 0.f);
     grid_strings_.assign(ns * size_t(points), intern(""));
@@ -90,7 +86,7 @@ void Execution::lay_out_grid(int points) {
     for (int i : grid_symbols_) {
         Arg a = symbols_[size_t(i)];
         a.npoints = points;
-        size_t n = planes(a) * size_t(points);
+        size_t n = a.planes() * size_t(points);
         if (a.type.base == BaseType::String) a.s = grid_strings_.data() + ns, ns += n;
         else a.f = grid_floats_.data() + nf, nf += n;
         grid_planes_.push_back(a);
@@ -106,7 +102,7 @@ void Execution::lay_out() {
         Arg& a = symbols_[i];
         if (in_grid(int(i))) continue;
         a.npoints = a.varying ? npoints_ : 1;
-        (a.type.base == BaseType::String ? ns : nf) += planes(a) * size_t(a.npoints);
+        (a.type.base == BaseType::String ? ns : nf) += a.planes() * size_t(a.npoints);
     }
     floats_.assign(nf, 0.f);
     strings_.assign(ns, intern(""));
@@ -114,7 +110,7 @@ void Execution::lay_out() {
     for (size_t i = 0; i < symbols_.size(); ++i) {
         Arg& a = symbols_[i];
         if (in_grid(int(i))) continue;
-        size_t n = planes(a) * size_t(a.npoints);
+        size_t n = a.planes() * size_t(a.npoints);
         if (a.type.base == BaseType::String) a.s = strings_.data() + ns, ns += n;
         else a.f = floats_.data() + nf, nf += n;
     }
@@ -133,7 +129,7 @@ void Execution::lay_out() {
             (sym.kind == SymbolKind::Param && !sym.has_init_code()))
             continue;
         size_t begin = size_t(a.f - floats_.data());
-        size_t end = begin + planes(a) * size_t(a.npoints);
+        size_t end = begin + a.planes() * size_t(a.npoints);
         if (begin == end) continue;
         if (!cleared_ranges_.empty() && cleared_ranges_.back().second == begin) cleared_ranges_.back().second = end;
         else cleared_ranges_.emplace_back(begin, end);
@@ -171,7 +167,7 @@ void Execution::broadcast(const Arg& a, const float* value) const {
 
 // Zeroes (or empties) every point being shaded.
 void Execution::clear_points(const Arg& a) const {
-    for (size_t p = 0; p < planes(a); ++p) {
+    for (size_t p = 0; p < a.planes(); ++p) {
         if (a.type.base == BaseType::String) std::fill_n(a.s + p * size_t(a.npoints), points(a), intern(""));
         else std::fill_n(a.f + p * size_t(a.npoints), points(a), 0.f);
     }
@@ -179,7 +175,7 @@ void Execution::clear_points(const Arg& a) const {
 
 // The points being shaded from the host's planes of `values_points` points.
 void Execution::bind_planes(const Arg& a, const float* values, int values_points) const {
-    copy_planes(values + first_point_, size_t(values_points), a.f, size_t(a.npoints), size_t(npoints_), planes(a));
+    copy_planes(values + first_point_, size_t(values_points), a.f, size_t(a.npoints), size_t(npoints_), a.planes());
 }
 
 void Execution::bind_inputs() {

@@ -100,20 +100,15 @@ void compute_needs(ShaderObject& obj) {
     obj.calls_lights = obj.traces_rays = false;
     const auto& reg = BuiltinRegistry::standard();
     Names read, written, derivs, categories, textures;
-    // Per symbol, whether it is in `read` and `written` already: most
-    // operands are globals met before, and a set insertion compares strings.
-    std::vector<uint8_t> is_read(obj.symbols.size(), 0), is_written(obj.symbols.size(), 0);
     GlobalFlow flow(obj);
     for (const Instruction& ins : obj.code) {
         bool whole = op_traits(ins).whole_write;
         for (size_t i = 0; i < ins.args.size(); ++i) {
-            int sym = ins.args[i];
-            const Symbol& s = obj.symbols[size_t(sym)];
+            const Symbol& s = obj.symbols[size_t(ins.args[i])];
             if (s.kind != SymbolKind::Global) continue;
+            if (ins.writes(i)) written.insert(s.name);
             // An op that may keep part of what it writes reads it too.
-            bool reads = !ins.writes(i) || !(i == 0 && whole);
-            if (ins.writes(i) && !is_written[size_t(sym)]) written.insert(s.name), is_written[size_t(sym)] = 1;
-            if (reads && !is_read[size_t(sym)]) read.insert(s.name), is_read[size_t(sym)] = 1;
+            if (!ins.writes(i) || !(i == 0 && whole)) read.insert(s.name);
         }
         uint32_t flags = ins.op.builtin_flags();
         if (ins.op.known()) {

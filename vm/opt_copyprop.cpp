@@ -13,7 +13,6 @@
 
 #include <algorithm>
 
-
 namespace sheen {
 
 namespace {
@@ -111,15 +110,16 @@ bool forward_copies(ShaderObject& obj, Fold&& fold) {
     return changed;
 }
 
-bool copies_a_temporary(const ShaderObject& obj, const Instruction& ins) {
-    return is_copy(obj, ins) && obj.symbols[size_t(ins.args[1])].kind == SymbolKind::Temp;
+// A copy whose source is of this kind (a temporary, a constant).
+bool copies_from(const ShaderObject& obj, const Instruction& ins, SymbolKind kind) {
+    return is_copy(obj, ins) && obj.symbols[size_t(ins.args[1])].kind == kind;
 }
 
 // `op t ...; assign x t` -> `op x ...`.
 bool write_through(ShaderObject& obj) {
     // Optimized code has few copies left, often none: then there is nothing to count.
-    if (std::none_of(obj.code.begin(), obj.code.end(), [&](const Instruction& ins) { return copies_a_temporary(obj, ins); }))
-        return false;
+    auto copies_temporary = [&](const Instruction& ins) { return copies_from(obj, ins, SymbolKind::Temp); };
+    if (std::none_of(obj.code.begin(), obj.code.end(), copies_temporary)) return false;
     std::vector<uint8_t> start = region_starts(obj);
     SymbolUses uses = count_uses(obj);
     CodeEdit edit(obj);
@@ -136,7 +136,7 @@ bool write_through(ShaderObject& obj) {
             continue;
         // The copy out of t must be its next use, in the same region.
         int k = next_use_in_region(obj, start, pc, t);
-        if (k < 0 || edit.removed(k) || !copies_a_temporary(obj, obj.code[size_t(k)]) || obj.code[size_t(k)].args[1] != t)
+        if (k < 0 || edit.removed(k) || !copies_temporary(obj.code[size_t(k)]) || obj.code[size_t(k)].args[1] != t)
             continue;
         int x = obj.code[size_t(k)].args[0];
         if (obj.symbols[size_t(x)].storage == Storage::Uniform && st.storage == Storage::Varying) continue;
@@ -163,9 +163,7 @@ bool write_through(ShaderObject& obj) {
 // anything after it) holds that constant wherever it is read after: those
 // reads read the constant, across regions too.
 bool forward_single_constants(ShaderObject& obj) {
-    auto assigns_constant = [&](const Instruction& ins) {
-        return is_copy(obj, ins) && obj.symbols[size_t(ins.args[1])].kind == SymbolKind::Const;
-    };
+    auto assigns_constant = [&](const Instruction& ins) { return copies_from(obj, ins, SymbolKind::Const); };
     if (std::none_of(obj.code.begin() + obj.main_begin, obj.code.end(), assigns_constant)) return false;
     SymbolUses uses = count_uses(obj);
     std::vector<int> constant_of(obj.symbols.size(), -1), written_at(obj.symbols.size(), -1);

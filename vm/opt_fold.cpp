@@ -43,8 +43,6 @@ private:
     const std::string& shader_;
 };
 
-bool frame_query(const Instruction& ins) { return ins.op == "option" || ins.op == "rendererinfo"; }
-
 // Runs one instruction with constant inputs on one point. On success,
 // `results` holds the value of each written operand that the instruction
 // wrote (a query that finds nothing writes only its result).

@@ -18,7 +18,7 @@ bool number_or_triple(const Symbol& s) { return s.type.arraylen == 0 && (s.type.
 // An instruction specialization can fold when its inputs are constants:
 // a foldable op, or a frame query (option, rendererinfo).
 bool foldable(const Instruction& ins) {
-    return op_traits(ins).foldable || ins.op == "option" || ins.op == "rendererinfo";
+    return op_traits(ins).foldable || frame_query(ins);
 }
 
 bool reads_only(const Instruction& ins, const std::vector<uint8_t>& set) {

@@ -15,7 +15,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstring>
+#include <vector>
 
 namespace sheen {
 
@@ -73,7 +73,7 @@ void append_frame_key(std::string& key, const ShaderObject& obj, FrameQueries fr
     if (!frame.host) return;
     key += "frame;";
     for (const Instruction& ins : obj.code) {
-        if ((ins.op != "option" && ins.op != "rendererinfo") || ins.args.size() < 2) continue;
+        if (!frame_query(ins) || ins.args.size() < 2) continue;
         const Symbol& name = obj.symbols[size_t(ins.args[1])];
         if (name.kind != SymbolKind::Const || name.value.strings.empty()) continue;
         HostValue v;
@@ -108,14 +108,13 @@ void ShaderInstance::specialize(FrameQueries frame, const OptimizeOptions& optio
     key += "passes:" + options.signature();
     auto make = [&] {
         ShaderObject obj = master_->unfused();
-        // Room for the constants that folding adds, so that each does not move every symbol.
-        obj.symbols.reserve(obj.symbols.size() + folded.size() + 16);
-        for (auto& [symbol, value] : folded) {
-            int k = constant_symbol(obj, obj.symbols[size_t(symbol)].type, value);
-            for (Instruction& ins : obj.code)
-                for (size_t i = 0; i < ins.args.size(); ++i)
-                    if (ins.args[i] == symbol && !ins.writes(i)) ins.args[i] = k;
-        }
+        // Per symbol of the code: the constant that its reads read instead, or -1.
+        std::vector<int> constant(obj.symbols.size(), -1);
+        for (auto& [symbol, value] : folded)
+            constant[size_t(symbol)] = constant_symbol(obj, obj.symbols[size_t(symbol)].type, value);
+        for (Instruction& ins : obj.code)
+            for (size_t i = 0; i < ins.args.size(); ++i)
+                if (int k = constant[size_t(ins.args[i])]; k >= 0 && !ins.writes(i)) ins.args[i] = k;
         optimize_unfused(obj, options, frame);
         return obj;
     };
