@@ -8,6 +8,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -167,9 +169,9 @@ bool make_cube_face_environment(const std::array<std::string, 6>& faces, const s
     // RI 3.2's faces (forward, up, right): px (+X, +Y, -Z), nx (-X, +Y, +Z),
     // py (+Y, -Z, +X), ny (-Y, +Z, +X), pz (+Z, +Y, +X), nz (-Z, +Y, -X);
     // `fov` is each face's full field of view.
-    static const int axes[6][3][3] = {{{1, 0, 0}, {0, 1, 0}, {0, 0, -1}}, {{-1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
-                                      {{0, 1, 0}, {0, 0, -1}, {1, 0, 0}}, {{0, -1, 0}, {0, 0, 1}, {1, 0, 0}},
-                                      {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}},  {{0, 0, -1}, {0, 1, 0}, {-1, 0, 0}}};
+    static const glm::vec3 axes[6][3] = {{{1, 0, 0}, {0, 1, 0}, {0, 0, -1}}, {{-1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+                                         {{0, 1, 0}, {0, 0, -1}, {1, 0, 0}}, {{0, -1, 0}, {0, 0, 1}, {1, 0, 0}},
+                                         {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}},  {{0, 0, -1}, {0, 1, 0}, {-1, 0, 0}}};
     float half = std::tan(fov * 0.5f * 3.14159265f / 180.f);
     int side = in[0].spec().width, nch = in[0].nchannels();
     OIIO::ImageSpec spec(4 * side, 2 * side, nch, OIIO::TypeDesc::FLOAT);
@@ -182,14 +184,13 @@ bool make_cube_face_environment(const std::array<std::string, 6>& faces, const s
             // OpenImageIO's lat-long layout (y up): s = atan2(-x, z) / 2pi + 1/2, t = 1/2 - latitude / pi.
             float phi = ((float(i) + 0.5f) / float(spec.width) - 0.5f) * 2 * pi;
             float lat = (0.5f - (float(j) + 0.5f) / float(spec.height)) * pi;
-            float d[3] = {-std::sin(phi) * std::cos(lat), std::sin(lat), std::cos(phi) * std::cos(lat)};
+            glm::vec3 d(-std::sin(phi) * std::cos(lat), std::sin(lat), std::cos(phi) * std::cos(lat));
             // The face the direction's largest component points at.
             int axis = 0;
             for (int c = 1; c < 3; ++c)
                 if (std::abs(d[c]) > std::abs(d[axis])) axis = c;
             int face = 2 * axis + (d[axis] < 0 ? 1 : 0);
-            auto dot = [&](int k) { return d[0] * float(axes[face][k][0]) + d[1] * float(axes[face][k][1]) + d[2] * float(axes[face][k][2]); };
-            float forward = dot(0), up = dot(1), right = dot(2);
+            float forward = glm::dot(d, axes[face][0]), up = glm::dot(d, axes[face][1]), right = glm::dot(d, axes[face][2]);
             float s = 0.5f * (right / forward / half + 1), t = 0.5f * (1 - up / forward / half);
             in[size_t(face)].interppixel_NDC(s, t, pixel.data(), OIIO::ImageBuf::WrapClamp);
             latlong.setpixel(i, j, pixel.data());

@@ -8,14 +8,9 @@ namespace sheen::render {
 
 namespace {
 
-// The cubic basis weights of a parameter value: [t^3 t^2 t 1] M.
-glm::vec4 cubic_weights(const glm::mat4& m, float t) {
-    float T[4] = {t * t * t, t * t, t, 1};
-    glm::vec4 w(0.f);
-    for (int k = 0; k < 4; ++k)
-        for (int r = 0; r < 4; ++r) w[k] += T[r] * m[r][k];
-    return w;
-}
+// The cubic basis weights of a parameter value: [t^3 t^2 t 1] M, whose
+// rows (as RIB writes them) are GLM's columns m[0..3] here (standard_basis).
+glm::vec4 cubic_weights(const glm::mat4& m, float t) { return t * t * t * m[0] + t * t * m[1] + t * m[2] + m[3]; }
 
 bool is_geometry(const std::string& name) { return name == "P" || name == "Pw" || name == "Pz" || name == "N"; }
 

@@ -1,5 +1,7 @@
 #include "shapes.h"
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -78,12 +80,11 @@ SurfacePoint BilinearPatch::eval(float u, float v) const {
 
 namespace {
 
-// [t^3 t^2 t 1] M and its derivative [3t^2 2t 1 0] M: the weights of the four control values.
+// [t^3 t^2 t 1] M and its derivative [3t^2 2t 1 0] M: the weights of the
+// four control values. M's rows (as RIB writes them) are GLM's columns m[0..3].
 void weights(const glm::mat4& m, float t, glm::vec4& w, glm::vec4& dw) {
-    float T[4] = {t * t * t, t * t, t, 1}, dT[4] = {3 * t * t, 2 * t, 1, 0};
-    w = dw = glm::vec4(0.f);
-    for (int k = 0; k < 4; ++k)
-        for (int r = 0; r < 4; ++r) w[k] += T[r] * m[r][k], dw[k] += dT[r] * m[r][k];
+    w = t * t * t * m[0] + t * t * m[1] + t * m[2] + m[3];
+    dw = 3 * t * t * m[0] + 2 * t * m[1] + m[2];
 }
 
 }  // namespace
@@ -148,8 +149,7 @@ bool standard_basis(const std::string& name, glm::mat4& basis, int& step) {
     };
     for (const Entry& e : table) {
         if (name != e.name) continue;
-        for (int r = 0; r < 4; ++r)
-            for (int c = 0; c < 4; ++c) basis[r][c] = e.scale * e.m[r * 4 + c];
+        basis = e.scale * glm::make_mat4(e.m);  // the table's row r is GLM's column basis[r]
         step = e.step;
         return true;
     }

@@ -1,6 +1,7 @@
 #include "host.h"
 
 #include "kernel.h"
+#include "matrix_math.h"
 
 #include <sheen/version.h>
 
@@ -28,11 +29,10 @@ using Matrix = std::array<float, 16>;
 
 constexpr Matrix kIdentity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 
+// a * b, a applied first (GLM's, through matrix_math).
 Matrix multiply(const Matrix& a, const Matrix& b) {
-    Matrix r{};
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j)
-            for (int k = 0; k < 4; ++k) r[i * 4 + j] += a[i * 4 + k] * b[k * 4 + j];
+    Matrix r;
+    matrix_math::multiply(a.data(), b.data(), r.data());
     return r;
 }
 

@@ -7,7 +7,8 @@
 add_library(sheen SHARED sheen_c.cpp callback_rays.cpp callback_textures.cpp)
 add_library(Sheen::sheen ALIAS sheen)
 target_include_directories(sheen PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(sheen PRIVATE sheen_compiler sheen_vm nlohmann_json::nlohmann_json)
+find_package(glm REQUIRED)
+target_link_libraries(sheen PRIVATE sheen_compiler sheen_vm nlohmann_json::nlohmann_json glm::glm)
 target_link_options(sheen PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/sheen.map)
 set_target_properties(sheen PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sheen.map)
 set_target_properties(sheen PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib

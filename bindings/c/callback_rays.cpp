@@ -2,6 +2,9 @@
 
 #include "cone_sampling.h"
 
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
 #include <cmath>
 #include <vector>
 
@@ -81,11 +84,13 @@ void CallbackRays::shade(const RayBatch& rays, const RayOptions& o, RayType, std
         hits.distance[size_t(r)] = distance[size_t(r)];
         if (distance[size_t(r)] >= kRayMiss || rays_.intersect) continue;
         // Without intersect, the hit position is where the distance puts it.
-        float d[3] = {rays.direction[0][size_t(r)], rays.direction[1][size_t(r)], rays.direction[2][size_t(r)]};
-        float len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        for (int k = 0; k < 3; ++k)
-            hits.P[size_t(k)][size_t(r)] =
-                rays.origin[size_t(k)][size_t(r)] + (len > 0 ? d[k] / len : 0.f) * distance[size_t(r)];
+        auto at = [&](const std::array<std::vector<float>, 3>& planes) {
+            return glm::vec3(planes[0][size_t(r)], planes[1][size_t(r)], planes[2][size_t(r)]);
+        };
+        glm::vec3 d = at(rays.direction);
+        float len = glm::length(d);
+        glm::vec3 hit = at(rays.origin) + (len > 0 ? d / len : glm::vec3(0.f)) * distance[size_t(r)];
+        for (int k = 0; k < 3; ++k) hits.P[size_t(k)][size_t(r)] = hit[k];
     }
     for (RayOutput& v : outputs) {
         if (v.name != "Ci" || v.comps != 3) continue;
