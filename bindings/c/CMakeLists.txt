@@ -12,8 +12,14 @@ target_link_libraries(sheen PRIVATE sheen_compiler sheen_vm nlohmann_json::nlohm
 target_link_options(sheen PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/sheen.map)
 set_target_properties(sheen PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sheen.map)
 set_target_properties(sheen PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
-                                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                        BUILD_RPATH ${CMAKE_BINARY_DIR}/lib INSTALL_RPATH "$ORIGIN")
+# An installed libsheen is versioned (libsheen.so.MAJOR, and the symlinks a
+# linker and a loader look for). The Python wheel's copy is private to the
+# module beside it, and a wheel cannot hold symlinks (each would become a
+# third copy of the library): unversioned there, it is one file.
+if(NOT SKBUILD)
+  set_target_properties(sheen PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
 
 add_executable(c_api_test c_api_test.c)
 set_target_properties(c_api_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Installs the build into a scratch prefix, builds examples/c_host and
 # examples/cpp_host out of tree against it with find_package(Sheen), and
-# runs them there: the installed
-# tree is complete (headers, library, package config, shaders, the
-# OpenImageIO services beside the library) without the build tree, and
-# that the library exports the C API only.
+# runs them there, and runs the installed tools: the installed tree is
+# complete (headers, library, package config, tools, shaders and their
+# headers, the OpenImageIO services beside the library) without the build
+# tree, and the library exports the C API only.
 #     out_of_tree_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$1 source=$2
@@ -25,6 +25,22 @@ for host in c_host cpp_host; do
     fi
 done
 cd "$scratch"
+# The installed tools on their own: slc takes Sheen's shader headers from
+# the prefix (the #line markers name the file it read), slrun shades what
+# it wrote, sltell reads an installed standard shader.
+bin="$scratch/prefix/bin"
+for tool in slc sltell slrun slbake slrender; do
+    if ldd "$bin/$tool" | grep -q "$build"; then echo "$tool links the build tree:"; ldd "$bin/$tool"; exit 1; fi
+done
+printf '#include "normals.h"\nsurface ramp(output varying float o = 0) { o = 2 * u + 0 * zcomp(shadingnormal(N)); }\n' > ramp.sl
+"$bin/slc" -E ramp.sl > ramp.i
+grep -q "^#line [0-9]* \"$scratch/prefix/share/sheen/include/normals.h\"" ramp.i ||
+    { echo "the installed slc does not read the installed normals.h:"; grep '^#line' ramp.i; exit 1; }
+"$bin/slc" ramp.sl
+"$bin/slrun" -g 3 1 --print o ramp.slo > ramp.txt
+test "$(tr '\n' ' ' < ramp.txt)" = "0 1 2 " || { echo "the installed slrun shades ramp as:"; cat ramp.txt; exit 1; }
+"$bin/sltell" "$scratch/prefix/share/sheen/shaders/plastic.slo" > plastic.txt
+grep -q '"specularcolor" "parameter uniform color"' plastic.txt || { cat plastic.txt; exit 1; }
 env -u SHEEN_OIIO_LIBRARY "$scratch/c_host/c_host" "$scratch/prefix/share/sheen/stdlib" out.png
 test -s out.png
 env -u SHEEN_OIIO_LIBRARY "$scratch/cpp_host/cpp_host" | tee cpp_host.log
