@@ -46,6 +46,12 @@ static void check_float_output(sheen_context* ctx, sheen_execution* exec, const 
     }
 }
 
+/* One-point float outputs against the values wanted, each within its tol. */
+static void check_one_point_outputs(sheen_context* ctx, sheen_execution* exec, const char* const* names,
+                                    const float* want, const double* tol, int count) {
+    for (int k = 0; k < count; ++k) check_float_output(ctx, exec, names[k], &want[k], 1, tol[k]);
+}
+
 /* What most tests shade: a shader compiled from source text on a context of
  * its own (with `host`, which may be NULL), one instance of it, an
  * execution and a batch of n points, precise math unless fixture_open_math
@@ -127,13 +133,41 @@ static void test_host_data(void) {
     CHECK(sheen_execution_run(ctx, f.exec, f.grid, NULL) == SHEEN_OK);
     const char* names[] = {"found", "gain", "wet", "none", "d", "sheen"};
     const float want[] = {1, 2.5f, 1, 0, 0.5f, 1};
-    for (int k = 0; k < 6; ++k) check_float_output(ctx, f.exec, names[k], &want[k], 1, 1e-6);
+    const double tol[] = {1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6};
+    check_one_point_outputs(ctx, f.exec, names, want, tol, 6);
     /* An image through OpenImageIO, and a write that cannot succeed. */
     const float pixels[2 * 2 * 3] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1};
     CHECK(sheen_image_write(ctx, "c_api_test_image.exr", 2, 2, 3, pixels) == SHEEN_OK);
     CHECK(sheen_image_write(ctx, "no/such/folder/x.exr", 2, 2, 3, pixels) == SHEEN_ERR_FILE);
     CHECK(strlen(sheen_context_error(ctx)) > 0);
     CHECK(sheen_image_write(ctx, "x.exr", 0, 2, 3, pixels) == SHEEN_ERR_ARGUMENT);
+    fixture_close(&f);
+}
+
+/* Every callback left NULL (host NULL): the defaults docs/c-api.md lists.
+ * depth() between clipping planes 0.1 and 1000; "raster" of a 90-degree
+ * camera onto 640 x 640 pixels, so (1, 0.5, 2) is at NDC (0.75, 0.375);
+ * the ray queries as a host without rays: black, unoccluded, transparent. */
+static void test_default_host(void) {
+    fixture f;
+    CHECK(fixture_open(&f, NULL, "defaults.sl",
+                       "surface defaults(output varying float d = -1, rx = -1, ry = -1, occ = -1, tr = -1,\n"
+                       "                 seen = -1) {\n"
+                       "    d = depth(point(0, 0, 6));\n"
+                       "    point p = transform(\"raster\", point(1, 0.5, 2));\n"
+                       "    rx = xcomp(p); ry = ycomp(p);\n"
+                       "    occ = occlusion(P, normal(0, 0, -1), 8);\n"
+                       "    tr = comp(transmission(P, point(0, 0, 10)), 1);\n"
+                       "    color c = trace(P, vector(0, 0, 1));\n"
+                       "    seen = comp(c, 0);\n"
+                       "}\n",
+                       1));
+    sheen_context* ctx = f.ctx;
+    CHECK(sheen_execution_run(ctx, f.exec, f.grid, NULL) == SHEEN_OK);
+    const char* names[] = {"d", "rx", "ry", "occ", "tr", "seen"};
+    const float want[] = {(6 - 0.1f) / (1000 - 0.1f), 480, 240, 0, 1, 0};
+    const double tol[] = {1e-7, 1e-3, 1e-3, 0, 0, 0};
+    check_one_point_outputs(ctx, f.exec, names, want, tol, 6);
     fixture_close(&f);
 }
 
@@ -589,6 +623,14 @@ int main(int argc, char** argv) {
     char path[4096];
     CHECK(sheen_api_version() == SHEEN_API_VERSION);
     CHECK(strlen(sheen_version_string()) > 0);
+    /* Every status has its own words; a call without a context has only those. */
+    CHECK(strstr(sheen_status_string(SHEEN_ERR_ARGUMENT), "argument") != NULL);
+    CHECK(strstr(sheen_status_string(SHEEN_ERR_COMPILE), "compile") != NULL);
+    CHECK(strstr(sheen_status_string(SHEEN_ERR_FILE), "file") != NULL);
+    CHECK(strstr(sheen_status_string(SHEEN_ERR_RUNTIME), "run-time") != NULL);
+    CHECK(strcmp(sheen_status_string(SHEEN_OK), "success") == 0);
+    CHECK(strcmp(sheen_status_string((sheen_status)99), "unknown status") == 0);
+    CHECK(sheen_context_create(NULL, NULL) == SHEEN_ERR_ARGUMENT);
 
     sheen_context* ctx = NULL;
     CHECK(sheen_context_create(NULL, &ctx) == SHEEN_OK);
@@ -693,6 +735,7 @@ int main(int argc, char** argv) {
     test_prints_and_errors();
     test_bind_varying();
     test_host_data();
+    test_default_host();
     test_rays();
     test_textures();
     test_spaces();

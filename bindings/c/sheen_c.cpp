@@ -140,6 +140,17 @@ bool any_null(P*... p) {
 extern "C" {
 
 int sheen_api_version(void) { return SHEEN_API_VERSION; }
+
+const char* sheen_status_string(sheen_status status) {
+    switch (status) {
+    case SHEEN_OK: return "success";
+    case SHEEN_ERR_ARGUMENT: return "bad argument: a NULL handle or pointer, an unknown name, a wrong count or type";
+    case SHEEN_ERR_COMPILE: return "the shader did not compile (see the diagnostics)";
+    case SHEEN_ERR_FILE: return "a file could not be read or written, or is no object file";
+    case SHEEN_ERR_RUNTIME: return "the shader reported run-time errors";
+    }
+    return "unknown status";
+}
 const char* sheen_version_string(void) { return SHEEN_VERSION_STRING; }
 
 void sheen_value_set_floats(sheen_value* value, const float* floats, int count) {

@@ -4,7 +4,8 @@
  * - Opaque handles, created by sheen_*_create (or compile/load) and freed
  *   by the matching sheen_*_destroy; destroying NULL does nothing.
  * - Every call that can fail returns a sheen_status; the message of the
- *   last failure on a context is sheen_context_error(ctx). No C++ type or
+ *   last failure on a context is sheen_context_error(ctx), that of a call
+ *   without a context sheen_status_string(status). No C++ type or
  *   exception crosses this header.
  * - Arrays are caller-owned component planes: component c of point i of a
  *   value with `comps` floats per point is at [c * npoints + i].
@@ -21,10 +22,11 @@ extern "C" {
 #endif
 
 /* The version of this header; sheen_api_version() is the library's. */
-#define SHEEN_API_VERSION 5 /* 2: sheen_host's query, clipping and rays, sheen_image_write; 3: sheen_grid_bind_varying;
+#define SHEEN_API_VERSION 6 /* 2: sheen_host's query, clipping and rays, sheen_image_write; 3: sheen_grid_bind_varying;
                               4: sheen_host's textures, sheen_context_default_space, sheen_set_plugin_path;
                               5: sheen_shader_load_text, sheen_shader_info_json, sheen_context_set_math, the list
-                                 of an execution's outputs and its string outputs, sheen_image_read */
+                                 of an execution's outputs and its string outputs, sheen_image_read;
+                              6: sheen_status_string */
 
 typedef enum sheen_status {
     SHEEN_OK = 0,
@@ -33,6 +35,14 @@ typedef enum sheen_status {
     SHEEN_ERR_FILE = 3,     /* a file could not be read or written, or is no object file */
     SHEEN_ERR_RUNTIME = 4   /* the shader reported run-time errors (the error callback saw them) */
 } sheen_status;
+
+/* What a status means, in a few words ("unknown status" for a value that is
+ * none of the above); never NULL, never to be freed. The whole message of a
+ * call made without a context (sheen_context_create, sheen_set_plugin_path,
+ * sheen_diagnostic_get, sheen_shader_param, sheen_execution_output_info),
+ * whose one failure is SHEEN_ERR_ARGUMENT: a NULL pointer, a negative
+ * count or an index out of range. */
+const char* sheen_status_string(sheen_status status);
 
 typedef enum sheen_severity { SHEEN_NOTE = 0, SHEEN_WARNING = 1, SHEEN_ERROR = 2 } sheen_severity;
 

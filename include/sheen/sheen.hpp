@@ -323,7 +323,7 @@ inline void set_plugin_path(const std::vector<std::string>& folders) {
     std::vector<const char*> p;
     for (const std::string& f : folders) p.push_back(f.c_str());
     sheen_status s = sheen_set_plugin_path(p.data(), int(p.size()));
-    if (s != SHEEN_OK) throw Error(s, "sheen_set_plugin_path failed");
+    if (s != SHEEN_OK) throw Error(s, std::string("sheen_set_plugin_path: ") + sheen_status_string(s));
 }
 
 struct CompileOptions {
