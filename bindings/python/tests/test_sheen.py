@@ -204,3 +204,79 @@ def test_a_lights_shader_space():
         l2 = np.sum(L * L, axis=1)
         want = 3 / l2 * (-L[:, 2]) / np.sqrt(l2)
         np.testing.assert_allclose(out["Ci"].reshape(-1, 3), np.repeat(want[:, None], 3, axis=1), rtol=1e-5)
+
+
+DERIV_SRC = """surface d(output varying vector dPu = 0, dPv = 0; output varying float a = 0, lu = 0, lv = 0) {
+    dPu = Du(P); dPv = Dv(P); a = area(P);
+    float f = 3 * u + 2 * v;
+    lu = Du(f); lv = Dv(f);
+}"""
+
+
+def test_derivatives_on_a_grid_from_its_neighbours():
+    # sheen.grids.plane: P = (u, v, 1), so dP/du = (1, 0, 0) and dP/dv = (0, 1, 0).
+    nu, nv = 6, 4
+    out = sheen.compile(DERIV_SRC).shade((nu, nv), **sheen.grids.plane(nu, nv))
+    n = nu * nv
+    np.testing.assert_allclose(out["dPu"].reshape(n, 3), np.tile([1, 0, 0], (n, 1)), atol=1e-5)
+    np.testing.assert_allclose(out["dPv"].reshape(n, 3), np.tile([0, 1, 0], (n, 1)), atol=1e-5)
+    np.testing.assert_allclose(out["a"], np.full((nv, nu), 1 / ((nu - 1) * (nv - 1))), rtol=1e-5)
+    np.testing.assert_allclose(out["lu"], np.full((nv, nu), 3.0), rtol=1e-5)
+    np.testing.assert_allclose(out["lv"], np.full((nv, nu), 2.0), rtol=1e-5)
+
+
+def test_derivatives_on_a_flat_batch_from_the_rates_given():
+    # A batch has no neighbours: dPdu and dPdv (per point) and du, dv say how
+    # P changes (docs/derivatives.md, "Flat batches"); u and v change by 1.
+    d = sheen.compile(DERIV_SRC)
+    rng = np.random.default_rng(3)
+    n = 7
+    P = rng.random((n, 3)).astype(np.float32)
+    dPdu = rng.normal(size=(n, 3)).astype(np.float32)
+    dPdv = rng.normal(size=(n, 3)).astype(np.float32)
+    du, dv = 0.25, 0.125
+    out = d.shade(n, P=P, dPdu=dPdu, dPdv=dPdv, du=du, dv=dv, u=rng.random(n), v=rng.random(n))
+    np.testing.assert_allclose(out["dPu"], dPdu, rtol=1e-5, atol=1e-5)
+    np.testing.assert_allclose(out["dPv"], dPdv, rtol=1e-5, atol=1e-5)
+    want_area = np.linalg.norm(np.cross(dPdu.astype(np.float64), dPdv), axis=1) * du * dv
+    np.testing.assert_allclose(out["a"], want_area, rtol=1e-5, atol=1e-7)
+    np.testing.assert_allclose(out["lu"], np.full(n, 3.0), rtol=1e-5)
+    np.testing.assert_allclose(out["lv"], np.full(n, 2.0), rtol=1e-5)
+    # Without rates P keeps its value around each point: no change, so 0.
+    still = d.shade(n, P=P)
+    np.testing.assert_array_equal(still["dPu"], np.zeros((n, 3)))
+    np.testing.assert_array_equal(still["a"], np.zeros(n))
+
+
+def test_a_displacement_returns_the_P_and_N_it_writes():
+    disp = sheen.compile("displacement push(float k = 0.5) { P += k * normalize(N); N = -N; }")
+    nu, nv = 4, 3
+    g = sheen.grids.sphere(nu, nv, radius=2.0, center=(0, 0, 5))
+    out = disp.shade((nu, nv), params={"k": 0.25}, **g)
+    assert out["P"].shape == out["N"].shape == (nv, nu, 3)
+    N = g["N"].astype(np.float64)
+    length = np.linalg.norm(N, axis=-1, keepdims=True)
+    Nn = np.divide(N, length, out=np.zeros_like(N), where=length > 0)  # normalize(0) is 0 (docs/numerics.md)
+    np.testing.assert_allclose(out["P"], g["P"] + 0.25 * Nn, rtol=1e-6, atol=1e-6)
+    np.testing.assert_array_equal(out["N"], -g["N"])
+    # A surface that writes neither gives only Ci and Oi.
+    assert sorted(std("matte").shade((nu, nv), **g)) == ["Ci", "Oi"]
+
+
+def test_sphere_derivatives_are_the_change_of_P():
+    # Central differences of P along u and v (second order) against the
+    # grid's dPdu and dPdv; s, t, u, v and du, dv as RI's sphere has them.
+    nu, nv = 201, 101
+    g = sheen.grids.sphere(nu, nv, radius=1.5, center=(1, 0, 4))
+    P = g["P"].astype(np.float64)
+    du, dv = 1 / (nu - 1), 1 / (nv - 1)
+    assert g["du"] == np.float32(du) and g["dv"] == np.float32(dv)
+    np.testing.assert_allclose((P[:, 2:] - P[:, :-2]) / (2 * du), g["dPdu"][:, 1:-1], rtol=1e-3, atol=1e-3)
+    np.testing.assert_allclose((P[2:] - P[:-2]) / (2 * dv), g["dPdv"][1:-1], rtol=1e-3, atol=1e-3)
+    u, v = np.meshgrid(np.linspace(0, 1, nu), np.linspace(0, 1, nv))
+    for name, want in (("u", u), ("s", u), ("v", v), ("t", v)):
+        np.testing.assert_allclose(g[name], want, atol=1e-7)
+    # v = 0 and 1 are the poles (z -/+ radius), u = 0 is on +x.
+    np.testing.assert_allclose(g["P"][0, :, 2], 4 - 1.5, atol=1e-6)
+    np.testing.assert_allclose(g["P"][-1, :, 2], 4 + 1.5, atol=1e-6)
+    np.testing.assert_allclose(g["P"][nv // 2, 0], [1 + 1.5, 0, 4], atol=1e-6)
