@@ -205,7 +205,10 @@ def _comps_of(ptype: str) -> int:
 def _floats(name: str, value: Any, shape: _Shape, comps: Optional[int]) -> "_sheen.Value":
     """One value for every point (a number, or comps numbers), or an array
     of one per point, as component planes."""
-    a = np.asarray(value, dtype=np.float32)
+    try:
+        a = np.asarray(value, dtype=np.float32)
+    except (TypeError, ValueError):
+        raise ValueError(f"'{name}': {value!r} is not a number, a sequence of numbers or an array of them") from None
     if comps is None:
         comps = _GLOBAL_COMPS.get(name, 1)
     if a.size == comps or (a.ndim == 0 and comps == 1):

@@ -88,6 +88,11 @@ def test_shapes_that_do_not_fit_are_rejected_clearly():
         g.shade(4, P=np.zeros((4, 2)))
     with pytest.raises(ValueError, match="no parameter 'nope'"):
         g.shade(4, params={"nope": 1})
+    # What is no number at all is named, not left to numpy's message.
+    with pytest.raises(ValueError, match=r"'t': 'high' is not a number"):
+        g.shade(4, t="high")
+    with pytest.raises(ValueError, match=r"'P': \[\(1, 2\), 3\] is not a number"):
+        g.shade(4, P=[(1, 2), 3])
 
 
 def test_varying_and_string_parameters():
