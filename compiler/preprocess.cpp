@@ -462,9 +462,69 @@ public:
         if (name.empty() || !ctx.get_macro_definition(name, function_like, predefined, pos, parameters, definition) ||
             predefined)
             return;
+        auto widened = widened_.find(name);
         pending_ = Redefinition{name, {directive_at_.file, directive_at_.line, int(b) + 1}, loc(pos),
-                                macro_text(function_like, parameters, definition)};
+                                widened != widened_.end() ? widened->second.text
+                                                          : macro_text(function_like, parameters, definition)};
         ctx.remove_macro_definition(name);
+    }
+
+    // After Wave defined a function-like macro, under the dialect: its last
+    // parameter is made to take the arguments beyond the macro's count, with
+    // their commas, as a C99 `...` does. A library's one-argument
+    // `snoise(p)`, `(2 * noise(p) - 1)`, then serves a shader written for its
+    // own `snoise(x, y)` (a later header's definition having replaced it, or
+    // the shader counting on a header that had the two-argument one), where
+    // any C preprocessor stops. A call with the macro's own count expands as
+    // before, so code that compiled is unchanged. Not done where the last
+    // parameter is an operand of # or ## (the widened argument would be
+    // pasted or quoted whole) or is itself `...`.
+    //
+    // Wave's hook hands out the new macro's own containers (it makes no
+    // further use of them before it returns, and matches the body with the
+    // parameters only at the first expansion), so they are edited in place:
+    // the last parameter becomes `...` and its uses in the body
+    // `__VA_ARGS__`, keeping their positions.
+    template <class Parameters, class Definition>
+    void widen_last_parameter(const std::string& name, const Parameters& parameters, const Definition& definition,
+                              SourceLoc at) {
+        if (parameters.empty() || wave::token_id(parameters.back()) == wave::T_ELLIPSIS) return;
+        auto& params = const_cast<Parameters&>(parameters);
+        auto& body = const_cast<Definition&>(definition);
+        const auto last = params.back().get_value();
+        std::vector<typename Definition::value_type*> tokens;  // the body without its white space
+        for (auto& token : body)
+            if (!is_layout(wave::token_id(token))) tokens.push_back(&token);
+        auto is_operator = [&](size_t i) {
+            wave::token_id id = wave::token_id(*tokens[i]);
+            return id == wave::T_POUND || id == wave::T_POUND_POUND;
+        };
+        std::vector<typename Definition::value_type*> uses;
+        for (size_t i = 0; i < tokens.size(); ++i) {
+            if (tokens[i]->get_value() != last || is_operator(i)) continue;
+            if ((i > 0 && is_operator(i - 1)) || (i + 1 < tokens.size() && is_operator(i + 1))) return;
+            uses.push_back(tokens[i]);
+        }
+        widened_[name] = Widened{params.size(), macro_text(true, parameters, definition), at};
+        params.back().set_token_id(wave::T_ELLIPSIS);
+        params.back().set_value("...");
+        for (auto* use : uses) {
+            use->set_token_id(wave::T_IDENTIFIER);
+            use->set_value("__VA_ARGS__");
+        }
+    }
+
+    // A call of a macro that widen_last_parameter widened: the warning, when
+    // it is given more arguments than the macro's own count.
+    template <class Arguments>
+    void calling(const std::string& name, const Arguments& arguments, SourceLoc call) {
+        auto it = widened_.find(name);
+        if (it == widened_.end() || arguments.size() <= it->second.count) return;
+        size_t count = it->second.count;
+        diags_.warning(call, fmt::format("macro '{}' takes {} argument{} and is given {}: its last parameter takes "
+                                         "the rest, commas included (-std=ri32 rejects this)",
+                                         name, count, count == 1 ? "" : "s", arguments.size()));
+        diags_.note(it->second.at, fmt::format("macro '{}' is defined here", name));
     }
 
     // After Wave defined a macro: the warning, when it replaced a different one.
@@ -476,8 +536,11 @@ public:
             while (diags_.sources().line(at.file, last).ends_with('\\')) ++last;
             definitions_[at.file].push_back({at.line, last, name});
         }
+        widened_.erase(name);
+        std::string text = macro_text(function_like, parameters, definition);
+        if (function_like && options_.dialect.lenient()) widen_last_parameter(name, parameters, definition, at);
         if (!pending_ || pending_->name != name) return;
-        if (macro_text(function_like, parameters, definition) != pending_->text) {
+        if (text != pending_->text) {
             diags_.warning(pending_->at, fmt::format("macro '{}' redefined; the later definition is used, as GNU cpp "
                                                      "does (-std=ri32 rejects this)",
                                                      name));
@@ -663,6 +726,12 @@ private:
         std::string text;       // the old one, as macro_text gives it
     };
     std::optional<Redefinition> pending_;
+    struct Widened {
+        size_t count;      // the parameters as written
+        std::string text;  // the definition as written, as macro_text gives it
+        SourceLoc at;      // its name
+    };
+    std::unordered_map<std::string, Widened> widened_;  // by name: see widen_last_parameter
     struct Definition {
         int first, last;  // the lines of the #define
         std::string name;
@@ -751,9 +820,10 @@ public:
     }
     template <typename ContextT, typename TokenT, typename ContainerT, typename IteratorT>
     bool expanding_function_like_macro(ContextT const&, TokenT const&, std::vector<TokenT> const&, ContainerT const&,
-                                       TokenT const& call, std::vector<ContainerT> const&, IteratorT const&,
-                                       IteratorT const&) {
+                                       TokenT const& call, std::vector<ContainerT> const& arguments,
+                                       IteratorT const&, IteratorT const&) {
         session_->macro_call(call);
+        session_->calling(call.get_value().c_str(), arguments, session_->where(call.get_position()));
         return false;
     }
     // Wave goes on after a recoverable error when this returns.

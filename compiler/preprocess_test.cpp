@@ -451,6 +451,66 @@ TEST(Preprocess, DialectLaterMacroDefinitionWins) {
     EXPECT_NE(strict.log.str().find("illegal macro redefinition"), std::string::npos) << strict.log.str();
 }
 
+// PQCrayon's `snoise(x, y)` given K-3D's one-argument `snoise(p)`: the last
+// parameter takes the surplus arguments with their commas (C99's `...`); a
+// call with the macro's own count expands as before.
+TEST(Preprocess, DialectLastMacroParameterTakesSurplusArguments) {
+    const std::string text =
+        "#define snoise(p) (2 * noise(p) - 1)\n"
+        "#define pair(a, b) [a; b]\n"
+        "snoise(s, t) snoise(P) pair(1, 2, 3) pair(x, ) snoise()\n"
+        "#define snoise(x, y) n2(x, y)\n"
+        "#define snoise(p) (2 * noise(p) - 1)\n"
+        "snoise(u, v)\n";
+    Preprocessor pp;
+    auto out = pp.text(text);
+    ASSERT_TRUE(out) << pp.log.str();
+    EXPECT_EQ(tokens_of(*out), "( 2 * noise ( s , t ) - 1 ) ( 2 * noise ( P ) - 1 ) [ 1 ; 2 , 3 ] [ x ; ] "
+                               "( 2 * noise ( ) - 1 ) ( 2 * noise ( u , v ) - 1 )");
+    EXPECT_EQ(pp.diags.error_count(), 0) << pp.log.str();
+    // Two redefinitions and three calls with surplus arguments.
+    EXPECT_EQ(pp.diags.warning_count(), 5) << pp.log.str();
+    EXPECT_NE(pp.log.str().find("test.sl:3:1: warning: macro 'snoise' takes 1 argument and is given 2: its last "
+                                "parameter takes the rest, commas included (-std=ri32 rejects this)\n"),
+              std::string::npos)
+        << pp.log.str();
+    EXPECT_NE(pp.log.str().find("test.sl:1:9: note: macro 'snoise' is defined here"), std::string::npos)
+        << pp.log.str();
+    EXPECT_NE(pp.log.str().find("test.sl:3:24: warning: macro 'pair' takes 2 arguments and is given 3"),
+              std::string::npos)
+        << pp.log.str();
+    EXPECT_NE(pp.log.str().find("test.sl:6:1: warning: macro 'snoise' takes 1 argument and is given 2"),
+              std::string::npos)
+        << pp.log.str();
+    EXPECT_NE(pp.log.str().find("test.sl:5:9: note: macro 'snoise' is defined here"), std::string::npos)
+        << pp.log.str();
+
+    Preprocessor strict;
+    strict.options.dialect.strict = true;
+    strict.text(text);
+    EXPECT_NE(strict.log.str().find("test.sl:3:1: error: too many macro arguments"), std::string::npos)
+        << strict.log.str();
+}
+
+// Widening changes nothing else: an identical redefinition stays silent, a
+// macro that quotes or pastes its last parameter keeps its count, and one
+// with `...` of its own is left as it is.
+TEST(Preprocess, DialectWideningKeepsOtherMacrosAsTheyAre) {
+    Preprocessor pp;
+    const std::string macros = "#define F(a) f(a)\n#define F(a)  f(a)\n#define Q(a) #a\n#define J(a, b) a ## b\n"
+                               "#define V(a, ...) v(a, __VA_ARGS__)\n";
+    auto out = pp.text(macros + "F(1) Q(x y) J(p, q) V(1, 2, 3)\n");
+    ASSERT_TRUE(out) << pp.log.str();
+    EXPECT_EQ(pp.diags.warning_count(), 0) << pp.log.str();
+    EXPECT_EQ(tokens_of(*out), "f ( 1 ) \"x y\" pq v ( 1 , 2 , 3 )");
+    for (const char* call : {"Q(x, y)", "J(1, 2, 3)"}) {
+        Preprocessor surplus;
+        surplus.text(macros + call + "\n");
+        EXPECT_NE(surplus.log.str().find("test.sl:6:1: error: too many macro arguments"), std::string::npos)
+            << surplus.log.str();
+    }
+}
+
 TEST(Preprocess, IncludeNotFoundListsTheDirectoriesSearched) {
     Preprocessor pp;
     pp.options.include_dirs = {"/nonexistent/one"};
