@@ -30,7 +30,8 @@ def plane(nu, nv, z=1.0):
 def sphere(nu, nv, radius=1.0, center=(0.0, 0.0, 3.0)):
     """A sphere as RI's Sphere primitive parametrizes it (phi = 2 pi u around z,
     theta from -pi/2 to pi/2 with v), centred at `center`: N is the outward
-    normal dPdu x dPdv, of length |dPdu||dPdv|."""
+    normal dPdu x dPdv, of length |dPdu||dPdv|, so 0 at the poles (v = 0
+    and 1), where dPdu is 0, as on RI's sphere."""
     u, v = _uv(nu, nv)
     phi, theta = 2 * np.pi * u, np.pi * (v - 0.5)
     c = np.asarray(center, dtype=np.float64)

@@ -124,15 +124,19 @@ def check_params(shader: "sheen.Shader", expected: Mapping[str, Any]) -> None:
         raise AssertionError(f"{shader.name}: " + "; ".join(problems))
 
 
-def shader_library(path: Union[str, os.PathLike], include_paths: Sequence[str] = (),
-                   defines: Mapping[str, Any] = {}, opt: int = 2, name: str = "shaders"):
-    """A pytest fixture (session scope) named `name` that compiles the .sl
-    files of `path` once per session, on first use, and gives them by name:
-    `shaders("plastic")`. Assign it at a test module's top level or in
+def shader_library(path: Union[str, os.PathLike, Sequence[Union[str, os.PathLike]]],
+                   include_paths: Sequence[str] = (), defines: Mapping[str, Any] = {}, opt: int = 2,
+                   name: str = "shaders"):
+    """A pytest fixture (session scope) named `name` that compiles a
+    project's shaders once per session, each on first use, and gives them
+    by name: `shaders("plastic")`. `path` is the shader path: a folder, a
+    list of folders, or folders joined by os.pathsep ("shaders:lib/shaders")
+    as a renderer's search path is; the first folder with NAME.sl has the
+    shader, and #include searches every folder, then the include_paths. Assign it at a test module's top level or in
     conftest.py: `shaders = shader_library("shaders/")`."""
     import pytest
 
-    folder = os.fspath(path)
+    folders = _search_path(path)
 
     @pytest.fixture(scope="session", name=name)
     def fixture() -> Callable[[str], "sheen.Shader"]:
@@ -140,16 +144,26 @@ def shader_library(path: Union[str, os.PathLike], include_paths: Sequence[str] =
 
         def get(shader_name: str) -> "sheen.Shader":
             if shader_name not in compiled:
-                source = os.path.join(folder, shader_name + ".sl")
-                if not os.path.exists(source):
-                    raise FileNotFoundError(f"no shader {shader_name!r}: {source} does not exist")
-                compiled[shader_name] = sheen.compile_file(source, include_paths=[folder, *include_paths],
+                sources = [os.path.join(f, shader_name + ".sl") for f in folders]
+                source = next((s for s in sources if os.path.exists(s)), None)
+                if source is None:
+                    raise FileNotFoundError(f"no shader {shader_name!r} on the shader path: "
+                                            f"none of {', '.join(sources)} exists")
+                compiled[shader_name] = sheen.compile_file(source, include_paths=[*folders, *include_paths],
                                                            defines=defines, opt=opt)
             return compiled[shader_name]
 
         return get
 
     return fixture
+
+
+def _search_path(path) -> list:
+    """The folders of a shader path: one folder, a sequence of them, or a
+    string of folders joined by os.pathsep."""
+    if isinstance(path, (str, os.PathLike)):
+        return [f for f in os.fspath(path).split(os.pathsep) if f]
+    return [os.fspath(f) for f in path]
 
 
 def _is_image(path: str) -> bool:

@@ -1,9 +1,11 @@
 """sheen.testing fails when it should, says where, and leaves the output beside the reference."""
+import os
+
 import numpy as np
 import pytest
 
 import sheen
-from sheen.testing import assert_finite, assert_shades, check_params
+from sheen.testing import assert_finite, assert_shades, check_params, shader_library
 
 RAMP = sheen.compile("surface ramp(float k = 1; output varying float o = 0) { o = u * k; Ci = u; }")
 
@@ -60,3 +62,16 @@ def test_check_params():
         check_params(RAMP, {"k": "float", "j": "float"})
     with pytest.raises(AssertionError, match="'k': type is 'float', not 'color'"):
         check_params(RAMP, {"k": "color", "o": "output varying float"})
+
+
+# A shader path of two folders (shader_path/first, then second), as a string a renderer would take.
+SHADER_PATH = os.pathsep.join(os.path.join(os.path.dirname(__file__), "shader_path", f) for f in ("first", "second"))
+on_path = shader_library(SHADER_PATH, name="on_path")
+
+
+def test_the_library_fixture_searches_a_shader_path(on_path):
+    assert on_path("twice").shade(1)["o"].tolist() == [1.0]  # the first folder's, not the second's
+    assert on_path("late").shade(1)["o"].tolist() == [3.0]  # the second's, including a header of the first
+    assert on_path("twice") is on_path("twice")  # compiled once
+    with pytest.raises(FileNotFoundError, match="no shader 'nope' on the shader path"):
+        on_path("nope")

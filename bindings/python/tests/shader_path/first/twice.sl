@@ -1,0 +1,1 @@
+surface twice(output varying float o = 0) { o = 1; }

@@ -1,0 +1,2 @@
+#include "late.h"
+surface late(output varying float o = 0) { o = LATE; }
