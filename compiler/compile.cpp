@@ -23,7 +23,7 @@ PreprocessOptions preprocess_options(const CompileOptions& o) {
     p.include_dirs = o.include_dirs;
     p.defines = o.defines;
     p.undefines = o.undefines;
-    p.system_dirs = {shader_include_dir()};
+    if (o.shader_include_dir) p.system_dirs = {shader_include_dir()};
     p.dialect = o.dialect;
     return p;
 }

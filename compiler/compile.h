@@ -21,6 +21,7 @@ struct CompileOptions {
     std::vector<std::string> plugin_dirs;
     OptimizeOptions optimize = OptimizeOptions::level(2);  // -O0, -O1, -O2 and -fno-PASS
     Dialect dialect;                                       // -std=ri32
+    bool shader_include_dir = true;  // search Sheen's own include directory last (-nostdinc: not)
 };
 
 // Sheen's own shader include directory: PREFIX/share/sheen/include of the

@@ -58,17 +58,24 @@ int main(int argc, char** argv) {
     app.add_flag("-E", preprocess_only, "print the preprocessed source and stop");
     app.add_option("-W", warning_option, "-Werror: treat warnings as errors")->check(CLI::IsMember({"error"}));
     app.add_flag("-w", no_warnings, "suppress warnings");
+    bool no_std_include = false;
+    app.add_flag("--nostdinc", no_std_include,
+                 "-nostdinc: do not search Sheen's own include directory (filterwidth.h, noises.h, patterns.h, "
+                 "normals.h: docs/dialect.md)");
     std::string standard;
     app.add_option("--std", standard,
                    "-std=ri32: RI 3.2 as written, rejecting the production dialect that is accepted by default "
                    "(docs/dialect.md)")
         ->check(CLI::IsMember({"ri32"}));
     app.set_version_flag("--version", fmt::format("slc (Sheen) {}", SHEEN_VERSION_STRING));
-    // -std=ri32 is spelled as C compilers spell it; CLI11 takes one-letter
-    // options after a single dash, so it reads it as --std.
+    // -std=ri32 and -nostdinc are spelled as C compilers spell them; CLI11
+    // takes one-letter options after a single dash, so it reads them as
+    // --std and --nostdinc.
     std::vector<std::string> args;
-    for (int i = argc - 1; i > 0; --i)
-        args.push_back(std::string_view(argv[i]).starts_with("-std") ? "-" + std::string(argv[i]) : argv[i]);
+    for (int i = argc - 1; i > 0; --i) {
+        std::string_view arg(argv[i]);
+        args.push_back(arg.starts_with("-std") || arg == "-nostdinc" ? "-" + std::string(arg) : std::string(arg));
+    }
     if (auto status = sheen::tools::parse_command_line(app, args)) return *status;
     if (!output.empty() && inputs.size() > 1) {
         std::cerr << "slc: error: -o needs exactly one input file\n";
@@ -76,6 +83,7 @@ int main(int argc, char** argv) {
     }
     options.optimize = sheen::OptimizeOptions::level(opt_level);
     options.dialect.strict = standard == "ri32";
+    options.shader_include_dir = !no_std_include;
     for (const std::string& s : pass_switches) options.optimize.disable(s.substr(3));
 
     int status = 0;

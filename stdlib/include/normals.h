@@ -7,7 +7,7 @@
    PRMan puts a header of this name, with this function, on its shader
    compiler's include path, and its area lights and indirect shaders include
    it; shaders written for PRMan include it without shipping it
-   (docs/dialect.md, "Headers of PRMan's include path"). This one is Sheen's
+   (docs/dialect.md, "Headers on Sheen's include path"). This one is Sheen's
    own text. */
 #ifndef SHEEN_NORMALS_H
 #define SHEEN_NORMALS_H 1
