@@ -1,8 +1,9 @@
 // sheen_batch_bench: the course notes' velvet on a flat batch of points
 // under one distant light, every step a C++ host takes per batch: an
-// instance specialized for it, the globals copied into a Grid, the lights
-// bound, the run, and Ci copied out. bench/python_overhead.py times the same
-// batch through the Python module beside this one and reports the ratio
+// instance specialized for it, the globals bound in a Grid, the lights
+// bound, the run, Ci read: copied in and out (BM_VelvetBatch) or bound in
+// place (BM_VelvetBatchInPlace). bench/python_overhead.py times the same
+// batch through the Python module beside the in-place one and reports the ratio
 // (docs/benchmarks.md, "Python overhead"). --points=N sets the batch size
 // (default 1,000,000).
 #include "execute.h"
@@ -16,6 +17,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -49,7 +51,12 @@ struct Inputs {
     }
 };
 
-void BM_VelvetBatch(benchmark::State& state) {
+// Every step a host takes per batch. With `in_place` the host's arrays are
+// bound in place, as the Python module does: the globals viewed
+// (Grid::bind_varying) and Ci shaded in the host's planes
+// (Grid::bind_output), no copy in or out. Without, the globals are copied
+// into the grid and Ci out of the run.
+void shade_batches(benchmark::State& state, bool in_place) {
     auto velvet = load("velvet"), distant = load("distantlight");
     int n = g_points;
     Inputs in(n);
@@ -62,10 +69,11 @@ void BM_VelvetBatch(benchmark::State& state) {
         light.set_param("to", std::vector<float>{0.3f, 0.2f, 1.f});
         light.specialize();
         Grid grid = Grid::batch(n);
-        grid.set_varying("P", in.P);
-        grid.set_varying("N", in.N);
-        grid.set_varying("Ng", in.N);
-        grid.set_varying("I", in.I);
+        for (auto [name, planes] : {std::pair{"P", &in.P}, {"N", &in.N}, {"Ng", &in.N}, {"I", &in.I}}) {
+            if (in_place) grid.bind_varying(name, planes->data(), planes->size());
+            else grid.set_varying(name, *planes);
+        }
+        if (in_place) grid.bind_output("Ci", ci.data(), ci.size());
         for (const char* c : {"Cs", "Os"}) grid.set_uniform(c, {1.f, 1.f, 1.f});
         Lights lights(host);
         lights.add(light);
@@ -74,14 +82,21 @@ void BM_VelvetBatch(benchmark::State& state) {
         group.surface = &exec;
         group.lights = &lights;
         exec.run(grid, &group);
-        const Arg* a = exec.value("Ci");
-        for (int c = 0; c < 3; ++c)
-            for (int i = 0; i < n; ++i) ci[size_t(c) * size_t(n) + size_t(i)] = a->at(c, i);
+        if (!in_place) {
+            const Arg* a = exec.value("Ci");
+            for (int c = 0; c < 3; ++c)
+                for (int i = 0; i < n; ++i) ci[size_t(c) * size_t(n) + size_t(i)] = a->at(c, i);
+        }
         benchmark::DoNotOptimize(ci.data());
+        benchmark::ClobberMemory();
     }
     state.SetItemsProcessed(state.iterations() * n);
 }
+
+void BM_VelvetBatch(benchmark::State& state) { shade_batches(state, false); }
+void BM_VelvetBatchInPlace(benchmark::State& state) { shade_batches(state, true); }
 BENCHMARK(BM_VelvetBatch)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_VelvetBatchInPlace)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """What shading from Python costs over the C++ API: the course notes'
 velvet on a flat batch of 1,000,000 points under one distant light, timed
-through the `sheen` module and through sheen_batch_bench (the same steps in
-C++: instance, specialization, the globals copied in, the light, the run,
-Ci copied out), alternating, ROUNDS times each. Prints the medians and the
+through the `sheen` module and through sheen_batch_bench's
+BM_VelvetBatchInPlace (the same steps in C++: instance, specialization, the
+globals bound as views, Ci bound in place, the light, the run), alternating, ROUNDS times each. Prints the medians and the
 ratio (docs/benchmarks.md, "Python overhead").
 
     PYTHONPATH=build/python python3 bench/python_overhead.py build [--points N] [--rounds R]
@@ -47,6 +47,7 @@ def main():
         py.append(time.perf_counter() - start)
         assert out["Ci"].shape == (args.points, 3)
         run = subprocess.run([bench, f"--points={args.points}", "--benchmark_format=json",
+                              "--benchmark_filter=BM_VelvetBatchInPlace$",
                               "--benchmark_min_time=2"], check=True, capture_output=True, text=True)
         cpp.append(json.loads(run.stdout)["benchmarks"][0]["real_time"] / 1e3)  # ms to s
     p, c = statistics.median(py), statistics.median(cpp)

@@ -120,6 +120,7 @@ Execution::Execution(const ShaderInstance& instance, ShadingHost& host, ShadingO
     const std::vector<int>& operands = master_.operands();
     for (size_t k = 0; k < operands.size(); ++k)
         if (in_grid(operands[k])) window_operands_.emplace_back(int(k), operands[k]);
+    placed_.assign(grid_symbols_.size(), nullptr);
 }
 
 // ---- storage ----------------------------------------------------------------------
@@ -134,22 +135,23 @@ void Execution::lay_out_grid(int points) {
     window_ = -1;
     inputs_planned_ = false;
     size_t nf = 0, ns = 0;
-    for (int i : grid_symbols_) {
-        const Arg& a = symbols_[size_t(i)];
-        (a.type.base == BaseType::String ? ns : nf) += a.planes();
+    for (size_t k = 0; k < grid_symbols_.size(); ++k) {
+        const Arg& a = symbols_[size_t(grid_symbols_[k])];
+        if (!placed_[k]) (a.type.base == BaseType::String ? ns : nf) += a.planes();
     }
     grid_floats_.assign(nf * size_t(points), 0.f);
     grid_strings_.assign(ns * size_t(points), intern(""));
     grid_planes_.clear();
     nf = ns = 0;
-    for (int i : grid_symbols_) {
-        Arg a = symbols_[size_t(i)];
+    for (size_t k = 0; k < grid_symbols_.size(); ++k) {
+        Arg a = symbols_[size_t(grid_symbols_[k])];
         a.npoints = points;
         size_t n = a.planes() * size_t(points);
-        if (a.type.base == BaseType::String) a.s = grid_strings_.data() + ns, ns += n;
+        if (placed_[k]) a.f = placed_[k];  // the host's array (place_in_host_storage)
+        else if (a.type.base == BaseType::String) a.s = grid_strings_.data() + ns, ns += n;
         else a.f = grid_floats_.data() + nf, nf += n;
         grid_planes_.push_back(a);
-        symbols_[size_t(i)] = a;
+        symbols_[size_t(grid_symbols_[k])] = a;
     }
 }
 
@@ -299,6 +301,8 @@ void Execution::plan_inputs(bool find_bindings) {
             for (size_t p = 0; p < g.planes; ++p) zero(g.dst + p * g.stride, g.points);
             continue;  // zeroed with the ranges
         }
+        // Its planes are the host's array it is bound to (execute_host_storage.cpp): the values are there.
+        if (g.binding && g.binding->varying && g.dst == g.binding->values.data() + first_point_) continue;
         global_inputs_.push_back(g);
     }
     inputs_planned_ = true;
@@ -435,7 +439,10 @@ bool Execution::shade(const Grid& host_grid) {
     grid_ = &grid;
     ran_ = true;
     int n = grid.npoints();
-    if (n != grid_points_) lay_out_grid(n);
+    if (&host_grid != storage_grid_ || host_grid.stamp() != storage_stamp_ || tiles_.tiled() != storage_tiled_)
+        plan_host_storage(host_grid);
+    bool moved = place_in_host_storage(host_grid);
+    if (n != grid_points_ || moved) lay_out_grid(n);
     // A light's run covers some points only: it runs in one pass.
     int strip = !active_ && strip_points_ > 0 && n > strip_points_ ? strip_points_ : n;
     stripped_ = strip < n;
@@ -447,6 +454,7 @@ bool Execution::shade(const Grid& host_grid) {
     for (int first = 0; first < n; first += strip) run_part(first, std::min(strip, n - first));
     place_window(0);  // what value() and symbol() show: the whole grid
     if (tiles_.tiled()) tiles_.gather(symbols_);
+    if (!copied_outputs_.empty()) write_copied_outputs(host_grid);
     return errors_ == 0;
 }
 

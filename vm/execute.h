@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -117,7 +118,9 @@ public:
     bool run(const Grid& grid, const ShaderGroup* group = nullptr);
 
     // The value of a global or parameter after run() (Ci, Oi, P, N, output
-    // parameters, ...), or null when the shader has no such variable.
+    // parameters, ...), or null when the shader has no such variable. Where
+    // the grid bound an output or a global the code only reads to the
+    // host's array, the value may view that array (execute_host_storage.cpp).
     const Arg* value(std::string_view name) const;
     // Any symbol's value after run(), by index: a value per point of the
     // host's grid, tiles or not. After a run in strips a local or temporary
@@ -193,6 +196,29 @@ private:
     bool inputs_planned_ = false;
     std::vector<std::pair<int, int>> window_operands_;
     std::vector<Arg> grid_planes_;  // per grid symbol: its view from point 0
+    // Grid symbols whose planes may be the host's storage (plan_host_storage,
+    // execute_host_storage.cpp): a varying output the host grid binds, or a
+    // view (Grid::bind_varying) of a global the code never writes.
+    struct HostPlanes {
+        size_t slot = 0;                           // index into grid_symbols_
+        const std::span<float>* output = nullptr;  // the host grid's output binding, or
+        const Grid::Binding* input = nullptr;      // the view the code reads in place
+    };
+    std::vector<HostPlanes> host_planes_;
+    std::vector<float*> placed_;  // per grid symbol: the host's array its planes are, or null (grid_floats_)
+    std::vector<float*> wanted_places_;  // place_in_host_storage's scratch
+    // The outputs written at the end of a run (those not shaded in place).
+    struct CopiedOutput {
+        int symbol = -1;  // -1: the shader has no variable of that name
+        const std::string* name = nullptr;
+        const std::span<float>* planes = nullptr;  // the host grid's output binding
+    };
+    std::vector<CopiedOutput> copied_outputs_;
+    bool in_host_storage_ = false;  // some placed_ is not null
+    const Grid* storage_grid_ = nullptr;  // the host grid, stamp and tiling host_planes_ was planned for
+    uint64_t storage_stamp_ = 0;
+    bool storage_tiled_ = false;
+    std::vector<uint8_t> written_;  // per symbol: the code writes it (an operand, or L, Cl, Ol in light blocks)
     int window_ = -1;               // the first point the grid symbols' views start at; -1: not placed
     std::vector<float> grid_floats_;
     std::vector<ustring> grid_strings_;
@@ -228,6 +254,9 @@ private:
     const std::vector<Arg>& results() const { return tiles_.tiled() ? tiles_.host_symbols() : symbols_; }
     bool in_grid(int symbol) const;
     void lay_out_grid(int points);
+    void plan_host_storage(const Grid& host_grid);
+    bool place_in_host_storage(const Grid& host_grid);
+    void write_copied_outputs(const Grid& host_grid) const;
     void lay_out();
     void place_window(int first);
     bool shade(const Grid& grid);

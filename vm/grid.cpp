@@ -117,6 +117,23 @@ void Grid::bind(std::string_view name, Binding b) {
     stamp_.renew();
 }
 
+void Grid::bind_output(std::string_view name, float* planes, size_t count) {
+    auto it = outputs_.find(name);
+    if (!planes) {
+        if (it == outputs_.end()) return;
+        outputs_.erase(it);
+        stamp_.renew();
+        return;
+    }
+    check_planes(name, count);
+    if (it != outputs_.end()) {
+        it->second = {planes, count};
+        return;
+    }
+    outputs_.emplace(std::string(name), std::span<float>(planes, count));
+    stamp_.renew();
+}
+
 void Grid::set_rates(std::string_view name, std::vector<float> d_du, std::vector<float> d_dv) {
     if (shape_.topology)
         throw UsageError(fmt::format("'{}': a grid with topology takes derivatives from neighbours, not rates", name));

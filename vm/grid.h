@@ -63,6 +63,20 @@ public:
     // bind a host's arrays so.
     void bind_varying(std::string_view name, const float* planes, size_t count);
 
+    // Where a run puts an output (a global or a parameter: Ci, Oi, P, an
+    // output parameter, ...): the caller's `count` floats, its component
+    // planes for every point (as set_varying lays them out), which must stay
+    // alive while the grid is shaded. An Execution shades a varying output
+    // in place there when the layout allows (not on derivative tiles) and
+    // copies it there at the end of the run otherwise; a uniform one is
+    // broadcast to every point, and one the shader has no variable for holds
+    // what the global was bound to (zero when unbound). Its value() then
+    // views the array. A null `planes` unbinds the output. Throws UsageError
+    // unless the count is a multiple of npoints. Runs of two Executions on
+    // one grid with outputs bound write the same arrays: one at a time.
+    void bind_output(std::string_view name, float* planes, size_t count);
+    const std::map<std::string, std::span<float>, std::less<>>& outputs() const { return outputs_; }
+
     // A global's values: the grid's own copy, or a view of the host's array.
     class Binding {
     public:
@@ -83,6 +97,8 @@ public:
         // A moved vector keeps its buffer, so `values` stays valid.
         Binding(Binding&&) noexcept = default;
         Binding& operator=(Binding&&) noexcept = default;
+        // The values are the host's array (bind_varying), not the grid's copy.
+        bool view() const { return !values.empty() && values.data() != owned_.data(); }
 
     private:
         void repoint(const Binding& b) {
@@ -97,9 +113,10 @@ public:
     };
     const Rates* find_rates(std::string_view name) const;
 
-    // A number that no other state of any grid has had: a global bound for
-    // the first time, a rate, a copy and a move (both ends) give new ones; a
-    // global bound again keeps its Binding where it was, and the stamp. What
+    // A number that no other state of any grid has had: a global or an
+    // output bound for the first time (or unbound), a rate, a copy and a
+    // move (both ends) give new ones; a global or an output bound again
+    // keeps its node where it was, and the stamp. What
     // an Execution found in a grid (Binding pointers) holds while the grid at
     // that address has that stamp; it reads the values at every run.
     uint64_t stamp() const { return stamp_.value(); }
@@ -127,6 +144,7 @@ private:
     Stamp stamp_;
     std::map<std::string, Binding, std::less<>> bindings_;
     std::map<std::string, Rates, std::less<>> rates_;
+    std::map<std::string, std::span<float>, std::less<>> outputs_;
 
     // Builds the tiles of a batch from its bindings and rates (derivative_tiles.h).
     friend class DerivativeTiles;

@@ -2,10 +2,8 @@
 // bindings) while that grid's stamp is unchanged (Grid::stamp): these runs
 // change the grid, or put another one at the same address, between runs,
 // and each must read the values bound at its time.
-#include "compile_testing.h"
-#include "execute.h"
 #include "grid.h"
-#include "shader.h"
+#include "run_testing.h"
 
 #include <gtest/gtest.h>
 
@@ -16,17 +14,9 @@
 namespace sheen {
 namespace {
 
-struct Runner {
-    testing::QuietHost host;
-    std::unique_ptr<ShaderInstance> instance;
-    std::unique_ptr<Execution> exec;
-
-    Runner() {
-        ShaderObject obj;
-        EXPECT_TRUE(testing::compile(std::nullopt, "surface s(output varying float o = 0) { o = s; }", obj, 2));
-        instance = std::make_unique<ShaderInstance>(std::make_shared<const ShaderMaster>(std::move(obj)));
-        exec = std::make_unique<Execution>(*instance, host);
-    }
+// o = s, at the first point.
+struct Runner : testing::Runner {
+    Runner() : testing::Runner("surface s(output varying float o = 0) { o = s; }") {}
     float o(const Grid& g) {
         EXPECT_TRUE(exec->run(g));
         return exec->value("o")->at(0, 0);

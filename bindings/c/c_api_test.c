@@ -618,6 +618,38 @@ static void test_bind_varying(void) {
     fixture_close(&f);
 }
 
+/* Outputs bound to the caller's arrays (sheen_grid_bind_output): after a
+ * run they hold its values with no sheen_execution_output call; a uniform
+ * output holds its value at every point. */
+static void test_bind_output(void) {
+    enum { n = 4 };
+    fixture f;
+    CHECK(fixture_open(&f, NULL, "outs.sl",
+                       "surface outs(output varying float o = 0; output uniform float k = 0) {\n"
+                       "  o = 2 * u; k = 5; Ci = color(u, 0, 1);\n}\n",
+                       n));
+    float u[n] = {0.125f, 0.25f, 0.5f, 1}, o[n], k[n], ci[3 * n], wrong[n];
+    CHECK(sheen_grid_bind_varying(f.ctx, f.grid, "u", u, 1) == SHEEN_OK);
+    CHECK(sheen_grid_bind_output(f.ctx, f.grid, "o", o, 1) == SHEEN_OK);
+    CHECK(sheen_grid_bind_output(f.ctx, f.grid, "k", k, 1) == SHEEN_OK);
+    CHECK(sheen_grid_bind_output(f.ctx, f.grid, "Ci", ci, 3) == SHEEN_OK);
+    CHECK(sheen_execution_run(f.ctx, f.exec, f.grid, NULL) == SHEEN_OK);
+    for (int i = 0; i < n; ++i) {
+        CHECK(o[i] == 2 * u[i] && k[i] == 5);
+        CHECK(ci[i] == u[i] && ci[n + i] == 0 && ci[2 * n + i] == 1);
+    }
+    u[3] = 4; /* read in place: the next run sees it */
+    CHECK(sheen_execution_run(f.ctx, f.exec, f.grid, NULL) == SHEEN_OK && o[3] == 8);
+    /* A color bound as one plane: the run says what it needs. */
+    CHECK(sheen_grid_bind_output(f.ctx, f.grid, "Ci", wrong, 1) == SHEEN_OK);
+    CHECK(sheen_execution_run(f.ctx, f.exec, f.grid, NULL) == SHEEN_ERR_ARGUMENT);
+    CHECK(strstr(sheen_context_error(f.ctx), "output 'Ci' needs 3 values per point") != NULL);
+    CHECK(sheen_grid_bind_output(f.ctx, f.grid, "Ci", NULL, 0) == SHEEN_OK); /* unbound */
+    CHECK(sheen_execution_run(f.ctx, f.exec, f.grid, NULL) == SHEEN_OK);
+    CHECK(sheen_grid_bind_output(f.ctx, f.grid, "o", o, 0) == SHEEN_ERR_ARGUMENT);
+    fixture_close(&f);
+}
+
 int main(int argc, char** argv) {
     const char* stdlib = argc > 1 ? argv[1] : "stdlib";
     char path[4096];
@@ -734,6 +766,7 @@ int main(int argc, char** argv) {
     sheen_context_destroy(ctx);
     test_prints_and_errors();
     test_bind_varying();
+    test_bind_output();
     test_host_data();
     test_default_host();
     test_rays();

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -135,6 +136,32 @@ static_assert(!BindsTemporary<sheen::Grid>::value, "Grid::bind_varying takes no 
 
 // Grid::bind_varying views the host's planes: a value changed between runs
 // is what the next run reads, with no bind in between; set_varying copies.
+TEST(CppApi, BoundOutputsAreShadedInTheHostsPlanes) {
+    sheen::Context ctx;
+    sheen::ShaderMaster m = ctx.compile("outs.sl", "surface outs(output varying float o = 0) {\n"
+                                                   "    o = 2 * u; Ci = color(u, v, 1);\n}\n");
+    sheen::Instance inst(m);
+    sheen::Execution exec(inst);
+    const int n = 3;
+    sheen::Grid grid = sheen::Grid::batch(ctx, n);
+    std::vector<float> u = {0.5f, 1, 2}, v = {3, 4, 5}, o(n), ci(3 * n);
+    grid.bind_varying("u", u);
+    grid.bind_varying("v", v);
+    grid.bind_output("o", o);
+    grid.bind_output("Ci", ci.data(), 3);
+    ASSERT_TRUE(exec.run(grid));
+    EXPECT_EQ(o, (std::vector<float>{1, 2, 4}));
+    EXPECT_EQ(ci, (std::vector<float>{0.5f, 1, 2, 3, 4, 5, 1, 1, 1}));
+    grid.unbind_output("o");
+    std::fill(o.begin(), o.end(), -1.f);
+    ASSERT_TRUE(exec.run(grid));
+    EXPECT_EQ(o, (std::vector<float>(n, -1.f)));
+    EXPECT_EQ(exec.output("o"), (std::vector<float>{1, 2, 4}));
+    std::vector<float> wrong(n);
+    grid.bind_output("Ci", wrong);  // one plane for a color
+    EXPECT_THROW(exec.run(grid), sheen::Error);
+}
+
 TEST(CppApi, BindVaryingViewsTheHostsPlanes) {
     sheen::Context ctx;
     sheen::ShaderMaster m =

@@ -444,6 +444,15 @@ sheen_status sheen_grid_bind_varying(sheen_context* ctx, sheen_grid* grid, const
     });
 }
 
+sheen_status sheen_grid_bind_output(sheen_context* ctx, sheen_grid* grid, const char* name, float* planes, int comps) {
+    return guarded(ctx, [&] {
+        if (any_null(grid, name) || (planes && comps < 1))
+            return fail(ctx, SHEEN_ERR_ARGUMENT, "sheen_grid_bind_output: bad argument");
+        grid->grid.bind_output(name, planes, planes ? size_t(comps) * size_t(grid->grid.npoints()) : 0);
+        return SHEEN_OK;
+    });
+}
+
 sheen_status sheen_lights_create(sheen_context* ctx, sheen_lights** out) {
     return guarded(ctx, [&] {
         if (!out) return fail(ctx, SHEEN_ERR_ARGUMENT, "sheen_lights_create: NULL out");

@@ -117,26 +117,42 @@ struct Light {
     std::vector<float> space;  // 16 numbers, or empty for current space
 };
 
-// Every output of the run as (name, strings or planes).
-std::vector<std::pair<std::string, Value>> outputs(const sheen::Execution& exec, int n) {
-    std::vector<std::pair<std::string, Value>> out;
-    for (const sheen::OutputInfo& o : exec.outputs()) {
+using Outputs = std::vector<std::pair<std::string, Value>>;
+
+// Every output of the run as (name, strings or planes), in the order of
+// `infos`. A varying float output's planes are bound to the grid before the
+// run (Grid::bind_output), which shades them in place there; the others are
+// read after it (read_other_outputs).
+Outputs bind_outputs(const std::vector<sheen::OutputInfo>& infos, sheen::Grid& g, int n) {
+    Outputs out;
+    for (const sheen::OutputInfo& o : infos) {
         Value v;
         v.varying = o.varying;
-        if (o.type == "string") {
-            v.strings = exec.output_strings(o.name, !o.varying);
-        } else {
-            v.floats.resize(size_t(o.comps) * size_t(o.varying ? n : 1));
-            exec.output(o.name, v.floats.data(), v.floats.size());
+        if (o.type != "string" && o.varying) {
+            v.floats.resize(size_t(o.comps) * size_t(n));
+            g.bind_output(o.name, v.floats.data(), o.comps);  // a moved vector keeps its buffer
         }
         out.emplace_back(o.name, std::move(v));
     }
     return out;
 }
 
+void read_other_outputs(const sheen::Execution& exec, const std::vector<sheen::OutputInfo>& infos, Outputs& out) {
+    for (size_t i = 0; i < infos.size(); ++i) {
+        const sheen::OutputInfo& o = infos[i];
+        Value& v = out[i].second;
+        if (o.type == "string") {
+            v.strings = exec.output_strings(o.name, !o.varying);
+        } else if (!o.varying) {
+            v.floats.resize(size_t(o.comps));  // one value for every point
+            exec.output(o.name, v.floats.data(), v.floats.size());
+        }
+    }
+}
+
 // Shades nu x nv points (a grid when `grid`, else a flat batch of nu points)
 // and returns every output as (name, strings or planes) with the errors.
-std::pair<std::vector<std::pair<std::string, Value>>, std::vector<std::string>> shade(
+std::pair<Outputs, std::vector<std::string>> shade(
     const Shader& shader, int nu, int nv, bool grid, const Values& params, const std::vector<Light>& lights,
     const Values& globals, bool specialize, const std::string& math) {
     PythonHost host;
@@ -171,8 +187,11 @@ std::pair<std::vector<std::pair<std::string, Value>>, std::vector<std::string>> 
         rig.add(*light_instances.back(), space);
     }
     sheen::Execution exec(inst);
+    std::vector<sheen::OutputInfo> infos = exec.outputs();
+    Outputs out = bind_outputs(infos, g, n);
     exec.run(g, &rig);  // false on run-time errors, which the host has
-    return {outputs(exec, n), host.errors};
+    read_other_outputs(exec, infos, out);
+    return {std::move(out), host.errors};
 }
 
 }  // namespace
@@ -182,9 +201,10 @@ NB_MODULE(_sheen, m) {
     m.attr("version") = sheen::Context::version_string();
 
     // Floats travel as float32 numpy arrays: an input's is kept, not copied
-    // (the interpreter copies a global's planes into its own once per run);
-    // an output's planes are copied out of the interpreter once, and the
-    // array returned views them (it keeps its Value alive).
+    // (the interpreter reads a global the code only reads in place, and
+    // copies one it writes into its own planes once per run); a varying
+    // output is shaded in place in its Value's planes, and the array
+    // returned views them (it keeps its Value alive).
     nb::class_<Value>(m, "Value")
         .def_static("of_strings", [](std::vector<std::string> s) { return Value{std::move(s), {}, false, {}}; })
         .def_static("of_floats", [](FloatArray a, bool varying) { return Value{{}, {}, varying, a}; })

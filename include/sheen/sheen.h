@@ -26,7 +26,7 @@ extern "C" {
                               4: sheen_host's textures, sheen_context_default_space, sheen_set_plugin_path;
                               5: sheen_shader_load_text, sheen_shader_info_json, sheen_context_set_math, the list
                                  of an execution's outputs and its string outputs, sheen_image_read;
-                              6: sheen_status_string */
+                              6: sheen_status_string, sheen_grid_bind_output */
 
 typedef enum sheen_status {
     SHEEN_OK = 0,
@@ -304,6 +304,20 @@ sheen_status sheen_grid_set_varying(sheen_context* ctx, sheen_grid* grid, const 
  * or the global is bound again (a host shading its own arrays in batches). */
 sheen_status sheen_grid_bind_varying(sheen_context* ctx, sheen_grid* grid, const char* name, const float* planes,
                                      int comps);
+/* Where each run on this grid puts an output (Ci, Oi, a global, an output
+ * parameter): the caller's planes, comps x npoints floats (comps as
+ * sheen_output_info gives them), which must stay alive while the grid is
+ * shaded. A varying output is shaded in place there (no copy) unless the
+ * batch is shaded as derivative tiles; then, and for a uniform output (its
+ * value at every point), the run copies it there at its end. An output the
+ * shader has no variable for holds what the global is bound to, or 0. A
+ * string output cannot be bound (sheen_execution_output_strings reads it).
+ * sheen_execution_output still reads every output. planes NULL unbinds the
+ * output. A run fails with SHEEN_ERR_ARGUMENT if comps is not the output's.
+ * The grid reads globals the shader only reads from arrays bound with
+ * sheen_grid_bind_varying in place too, unless an output's array overlaps
+ * them. */
+sheen_status sheen_grid_bind_output(sheen_context* ctx, sheen_grid* grid, const char* name, float* planes, int comps);
 
 /* ---- lights (docs/lights.md) ---- */
 

@@ -592,6 +592,19 @@ public:
     }
     // A temporary would be gone before the grid reads it.
     void bind_varying(const std::string& name, std::vector<float>&& planes) = delete;
+    // Where each run puts an output (Ci, Oi, a global, an output parameter):
+    // the caller's planes (comps of npoints() floats), which must stay alive
+    // while the grid is shaded; shaded in place where the layout allows,
+    // copied at the end of the run otherwise (sheen_grid_bind_output).
+    void bind_output(const std::string& name, float* planes, int comps) {
+        detail::check(ctx_, sheen_grid_bind_output(ctx_, get(), name.c_str(), planes, comps));
+    }
+    void bind_output(const std::string& name, std::vector<float>& planes) {
+        bind_output(name, planes.data(), whole_planes("bind_output", name, planes.size()));
+    }
+    void unbind_output(const std::string& name) {
+        detail::check(ctx_, sheen_grid_bind_output(ctx_, get(), name.c_str(), nullptr, 0));
+    }
 
     sheen_grid* get() const noexcept { return h_.get(); }
 
