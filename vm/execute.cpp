@@ -441,7 +441,8 @@ bool Execution::shade(const Grid& host_grid) {
     int n = grid.npoints();
     if (&host_grid != storage_grid_ || host_grid.stamp() != storage_stamp_ || tiles_.tiled() != storage_tiled_)
         plan_host_storage(host_grid);
-    bool moved = place_in_host_storage(host_grid);
+    // Tested here: a call that does nothing costs a small batch more than the test.
+    bool moved = (!host_planes_.empty() || in_host_storage_) && place_in_host_storage(host_grid);
     if (n != grid_points_ || moved) lay_out_grid(n);
     // A light's run covers some points only: it runs in one pass.
     int strip = !active_ && strip_points_ > 0 && n > strip_points_ ? strip_points_ : n;

@@ -73,9 +73,9 @@ void Execution::plan_host_storage(const Grid& host_grid) {
 // array (a view only when it fits whole and no output overlaps it, which
 // the run would change under the code's reads). Checked at every run, as a
 // binding made again keeps its stamp but may move. Returns whether any
-// symbol moved, so that the grid's planes are laid out again.
+// symbol moved, so that the grid's planes are laid out again. Called only
+// when some symbol is planned for the host's storage or is there.
 bool Execution::place_in_host_storage(const Grid& host_grid) {
-    if (host_planes_.empty() && !in_host_storage_) return false;
     std::vector<float*>& want = wanted_places_;  // kept: no allocation per run
     want.assign(grid_symbols_.size(), nullptr);
     size_t n = size_t(host_grid.npoints());
