@@ -47,7 +47,7 @@ def main():
         py.append(time.perf_counter() - start)
         assert out["Ci"].shape == (args.points, 3)
         run = subprocess.run([bench, f"--points={args.points}", "--benchmark_format=json",
-                              "--benchmark_filter=BM_VelvetBatchInPlace$",
+                              "--benchmark_filter=^BM_VelvetBatchInPlace/",
                               "--benchmark_min_time=2"], check=True, capture_output=True, text=True)
         cpp.append(json.loads(run.stdout)["benchmarks"][0]["real_time"] / 1e3)  # ms to s
     p, c = statistics.median(py), statistics.median(cpp)
