@@ -106,15 +106,17 @@ int main(int argc, char** argv) {
     if (!check(ctx, sheen_instance_create(ctx, plastic, &surface), "the surface instance") ||
         !check(ctx, sheen_instance_specialize(ctx, surface), "specializing") ||
         !check(ctx, sheen_grid_create(ctx, W, H, &grid), "the grid") ||
-        !check(ctx, sheen_grid_set_varying(ctx, grid, "P", P, 3), "P") ||
-        !check(ctx, sheen_grid_set_varying(ctx, grid, "I", P, 3), "I") || /* the eye is at the origin */
-        !check(ctx, sheen_grid_set_varying(ctx, grid, "N", N, 3), "N") ||
-        !check(ctx, sheen_grid_set_varying(ctx, grid, "Ng", N, 3), "Ng") ||
+        /* The host's own planes, read in place (plastic writes none of them), */
+        !check(ctx, sheen_grid_bind_varying(ctx, grid, "P", P, 3), "P") ||
+        !check(ctx, sheen_grid_bind_varying(ctx, grid, "I", P, 3), "I") || /* the eye is at the origin */
+        !check(ctx, sheen_grid_bind_varying(ctx, grid, "N", N, 3), "N") ||
+        !check(ctx, sheen_grid_bind_varying(ctx, grid, "Ng", N, 3), "Ng") ||
         !check(ctx, sheen_grid_set_uniform(ctx, grid, "Cs", white, 3), "Cs") ||
         !check(ctx, sheen_grid_set_uniform(ctx, grid, "Os", white, 3), "Os") ||
+        /* and Ci shaded in the host's array: no copy in or out. */
+        !check(ctx, sheen_grid_bind_output(ctx, grid, "Ci", Ci, 3), "Ci") ||
         !check(ctx, sheen_execution_create(ctx, surface, &exec), "the execution") ||
-        !check(ctx, sheen_execution_run(ctx, exec, grid, lights), "shading") ||
-        !check(ctx, sheen_execution_output(ctx, exec, "Ci", Ci, 3 * NPTS, NULL), "reading Ci"))
+        !check(ctx, sheen_execution_run(ctx, exec, grid, lights), "shading"))
         return 1;
 
     /* Planes to interleaved pixels, and the picture. */
