@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
     app.add_flag("-w", no_warnings, "suppress warnings");
     bool no_std_include = false;
     app.add_flag("--nostdinc", no_std_include,
-                 "-nostdinc: do not search Sheen's own include directory (filterwidth.h, noises.h, patterns.h, "
-                 "normals.h: docs/dialect.md)");
+                 "-nostdinc: do not search Sheen's own include directory (Advanced RenderMan's headers, normals.h: "
+                 "docs/dialect.md)");
     std::string standard;
     app.add_option("--std", standard,
                    "-std=ri32: RI 3.2 as written, rejecting the production dialect that is accepted by default "
