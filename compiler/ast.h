@@ -3,8 +3,7 @@
 #pragma once
 
 #include "diagnostics.h"
-
-#include <sheen/typedesc.h>
+#include "typedesc.h"
 
 #include <memory>
 #include <string>

@@ -5,7 +5,7 @@
 // instance is prepared, never per point.
 #pragma once
 
-#include <sheen/typedesc.h>
+#include "typedesc.h"
 
 #include <cstdint>
 #include <string>

@@ -11,7 +11,7 @@
 // space. render/rays/ holds a reference implementation over Embree.
 #pragma once
 
-#include <sheen/typedesc.h>
+#include "typedesc.h"
 
 #include <array>
 #include <cstdint>

@@ -4,7 +4,7 @@
 // here and nowhere else.
 #pragma once
 
-#include <sheen/typedesc.h>
+#include "typedesc.h"
 
 #include <cstdint>
 #include <string>

@@ -1,4 +1,4 @@
-#include <sheen/typedesc.h>
+#include "typedesc.h"
 
 namespace sheen {
 

@@ -3,7 +3,7 @@
 // errors. Lights, textures and rays join this interface with their issues.
 #pragma once
 
-#include <sheen/typedesc.h>
+#include "typedesc.h"
 
 #include <array>
 #include <map>

@@ -4,8 +4,7 @@
 #pragma once
 
 #include "op.h"
-
-#include <sheen/typedesc.h>
+#include "typedesc.h"
 
 #include <array>
 #include <stdexcept>

@@ -59,7 +59,7 @@ set_tests_properties(examples.cpp_host PROPERTIES PASS_REGULAR_EXPRESSION "see i
 include(CMakePackageConfigHelpers)
 install(TARGETS sheen EXPORT SheenTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${CMAKE_SOURCE_DIR}/include/sheen/sheen.h ${CMAKE_SOURCE_DIR}/include/sheen/sheen.hpp
-              ${CMAKE_SOURCE_DIR}/include/sheen/shadeop.h
+              ${CMAKE_SOURCE_DIR}/include/sheen/shadeop.h ${CMAKE_SOURCE_DIR}/include/sheen/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sheen)
 install(EXPORT SheenTargets NAMESPACE Sheen:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Sheen)
 configure_package_config_file(SheenConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/SheenConfig.cmake
