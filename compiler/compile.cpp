@@ -2,6 +2,7 @@
 
 #include "lexer.h"
 #include "code_edit.h"
+#include "installed_dirs.h"
 #include "lower.h"
 #include "parser.h"
 #include "plugins.h"
@@ -9,9 +10,7 @@
 #include "registry.h"
 #include "sema.h"
 
-#include <dlfcn.h>
 
-#include <filesystem>
 #include <vector>
 
 namespace sheen {
@@ -69,24 +68,7 @@ std::optional<ShaderObject> compile_preprocessed(const std::string& name, const 
 }  // namespace
 
 std::string shader_include_dir() {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    std::vector<fs::path> installed;
-    // Installed tools: PREFIX/bin/slc.
-    fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) installed.push_back(exe.parent_path().parent_path() / "share" / "sheen" / "include");
-    // The shared object this code is in: an installed PREFIX/lib/libsheen.so,
-    // or the Python package's libsheen, whose folder is a prefix of its own
-    // (bindings/python/CMakeLists.txt installs the headers there).
-    Dl_info info;
-    if (dladdr(reinterpret_cast<void*>(&shader_include_dir), &info) && info.dli_fname) {
-        fs::path folder = fs::path(info.dli_fname).parent_path();
-        installed.push_back(folder.parent_path() / "share" / "sheen" / "include");
-        installed.push_back(folder / "share" / "sheen" / "include");
-    }
-    for (const fs::path& dir : installed)
-        if (fs::is_directory(dir, ec)) return dir.string();
-    return SHEEN_SHADER_INCLUDE_DIR;  // running from a build tree
+    return installed_share_dir("include").value_or(SHEEN_SHADER_INCLUDE_DIR);  // else running from a build tree
 }
 
 std::optional<std::string> preprocess_only(const std::string& path, const CompileOptions& o, Diagnostics& diags) {

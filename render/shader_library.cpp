@@ -1,5 +1,7 @@
 #include "shader_library.h"
 
+#include "installed_dirs.h"
+
 #include <fmt/format.h>
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -12,7 +14,9 @@
 
 namespace sheen::render {
 
-std::string standard_shader_dir() { return SHEEN_STANDARD_SHADER_DIR; }
+std::string standard_shader_dir() {
+    return installed_share_dir("shaders").value_or(SHEEN_STANDARD_SHADER_DIR);  // else running from a build tree
+}
 
 std::vector<std::string> expand_search_path(const std::string& value, const std::vector<std::string>& previous,
                                             const std::vector<std::string>& defaults) {

@@ -17,8 +17,9 @@
 
 namespace sheen::render {
 
-// The directory of the standard shaders this build compiled (build/shaders),
-// which every shader search path ends with.
+// The directory of the standard shaders, which every shader search path
+// ends with: an installed slrender's PREFIX/share/sheen/shaders, or the ones
+// this build compiled (build/shaders).
 std::string standard_shader_dir();
 
 // Expands a searchpath value: ':'-separated, '&' is the path before, '@'

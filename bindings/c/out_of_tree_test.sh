@@ -41,6 +41,15 @@ grep -q "^#line [0-9]* \"$scratch/prefix/share/sheen/include/normals.h\"" ramp.i
 test "$(tr '\n' ' ' < ramp.txt)" = "0 1 2 " || { echo "the installed slrun shades ramp as:"; cat ramp.txt; exit 1; }
 "$bin/sltell" "$scratch/prefix/share/sheen/shaders/plastic.slo" > plastic.txt
 grep -q '"specularcolor" "parameter uniform color"' plastic.txt || { cat plastic.txt; exit 1; }
+# slrender's shader path ends with the installed standard shaders: a shader
+# it cannot find names that folder among those searched, and plastic renders.
+printf 'Format 8 8 1\nDisplay "%s" "file" "rgba"\nWorldBegin\nSurface "%s"\nTranslate 0 0 5\nSphere 1 -1 1 360\nWorldEnd\n' \
+    plastic.tif plastic > plastic.rib
+"$bin/slrender" plastic.rib && test -s plastic.tif
+sed 's/"plastic"/"nosuch"/' plastic.rib > nosuch.rib
+if "$bin/slrender" nosuch.rib 2> nosuch.txt; then echo "slrender rendered an unknown shader"; exit 1; fi
+grep -q "searched .*$scratch/prefix/share/sheen/shaders" nosuch.txt ||
+    { echo "the installed slrender does not search the installed shaders:"; cat nosuch.txt; exit 1; }
 env -u SHEEN_OIIO_LIBRARY "$scratch/c_host/c_host" "$scratch/prefix/share/sheen/stdlib" out.png
 test -s out.png
 env -u SHEEN_OIIO_LIBRARY "$scratch/cpp_host/cpp_host" | tee cpp_host.log
