@@ -25,11 +25,18 @@ def test_two_workers_give_the_in_process_result():
     u = rng.random(n).astype(np.float32)
     want = plastic.shade(n, params={"Ks": 0.3}, lights=[light], P=P, I=P, N=N, Ng=N)["Ci"]
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as c:
-        with distributed.Client(c):
+        with distributed.Client(c) as client:
             Ci = sheen.dask.shade(plastic, dask_array.from_array(P, chunks=(3000, 3)), params={"Ks": 0.3},
                                   lights=[light], chunks=5000, I=P, N=N, Ng=N)
             assert Ci.shape == (n, 3) and Ci.numblocks == (4, 1)
             got = Ci.compute()
+            # Each worker loaded each shader once for its chunks (four chunks,
+            # two shaders): its cache holds at most the two, and it is where
+            # the work was loaded from.
+            cached = client.run(lambda: sorted(__import__("sheen.dask", fromlist=["_loaded"])._loaded))
+            assert len(cached) == 2
+            assert all(len(keys) <= 2 for keys in cached.values()), cached
+            assert max(len(keys) for keys in cached.values()) == 2, cached
             ramp = sheen.compile("surface r(output varying float o = 0) { o = u * 2 + zcomp(P); }")
             o = sheen.dask.shade(ramp, P, output="o", chunks=7000, u=u).compute()
     np.testing.assert_array_equal(got, want)
