@@ -10,7 +10,6 @@
 #include "registry.h"
 #include "sema.h"
 
-
 #include <vector>
 
 namespace sheen {

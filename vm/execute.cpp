@@ -439,10 +439,13 @@ bool Execution::shade(const Grid& host_grid) {
     grid_ = &grid;
     ran_ = true;
     int n = grid.npoints();
-    if (&host_grid != storage_grid_ || host_grid.stamp() != storage_stamp_ || tiles_.tiled() != storage_tiled_)
-        plan_host_storage(host_grid);
-    // Tested here: a call that does nothing costs a small batch more than the test.
-    bool moved = (!host_planes_.empty() || in_host_storage_) && place_in_host_storage(host_grid);
+    bool replanned = &host_grid != storage_grid_ || host_grid.stamp() != storage_stamp_ ||
+                     tiles_.tiled() != storage_tiled_;
+    if (replanned) plan_host_storage(host_grid);
+    // Placed again after a new plan (which may take every symbol back), and
+    // at each run while some symbol may be in the host's storage. Tested
+    // here: a call that does nothing costs a small batch more than the test.
+    bool moved = (replanned || !host_planes_.empty()) && place_in_host_storage(host_grid);
     if (n != grid_points_ || moved) lay_out_grid(n);
     // A light's run covers some points only: it runs in one pass.
     int strip = !active_ && strip_points_ > 0 && n > strip_points_ ? strip_points_ : n;

@@ -214,7 +214,6 @@ private:
         const std::span<float>* planes = nullptr;  // the host grid's output binding
     };
     std::vector<CopiedOutput> copied_outputs_;
-    bool in_host_storage_ = false;  // some placed_ is not null
     const Grid* storage_grid_ = nullptr;  // the host grid, stamp and tiling host_planes_ was planned for
     uint64_t storage_stamp_ = 0;
     bool storage_tiled_ = false;

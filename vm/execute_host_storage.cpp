@@ -30,10 +30,11 @@ bool overlap(std::span<const float> a, std::span<const float> b) {
 // Which grid symbols may be laid in the host's storage, and which outputs
 // are copied: worked out again for another host grid, a changed one
 // (Grid::stamp), or a change between tiles and none.
+// The key is kept only once the plan is whole, so that a grid refused here
+// is refused again at its next run.
 void Execution::plan_host_storage(const Grid& host_grid) {
-    storage_grid_ = &host_grid;
-    storage_stamp_ = host_grid.stamp();
-    storage_tiled_ = tiles_.tiled();
+    storage_grid_ = nullptr;
+    bool tiled = tiles_.tiled();
     if (written_.empty()) {
         written_.assign(object_.symbols.size(), 0);
         for (const Instruction& ins : object_.code)
@@ -50,7 +51,7 @@ void Execution::plan_host_storage(const Grid& host_grid) {
         int symbol = find_observable(name);
         if (symbol >= 0 && symbols_[size_t(symbol)].type.is_string())
             throw UsageError(fmt::format("output '{}' is a string: an output array holds floats", name));
-        if (symbol >= 0 && in_grid(symbol) && !storage_tiled_) {
+        if (symbol >= 0 && in_grid(symbol) && !tiled) {
             size_t slot = size_t(std::lower_bound(grid_symbols_.begin(), grid_symbols_.end(), symbol) -
                                  grid_symbols_.begin());
             host_planes_.push_back({slot, &planes, nullptr});
@@ -60,21 +61,22 @@ void Execution::plan_host_storage(const Grid& host_grid) {
         }
     }
     // The tiles' grid is not the host's: its inputs are the tiles' own.
-    if (storage_tiled_) return;
-    for (size_t slot = 0; slot < grid_symbols_.size(); ++slot) {
+    for (size_t slot = 0; slot < grid_symbols_.size() && !tiled; ++slot) {
         int symbol = grid_symbols_[slot];
         const Symbol& s = object_.symbols[size_t(symbol)];
         if (s.kind != SymbolKind::Global || written_[size_t(symbol)] || has_output[slot]) continue;
         if (const Grid::Binding* b = host_grid.find(s.name); b && b->view()) host_planes_.push_back({slot, nullptr, b});
     }
+    storage_grid_ = &host_grid;
+    storage_stamp_ = host_grid.stamp();
+    storage_tiled_ = tiled;
 }
 
 // Points each grid symbol planned for the host's storage at the host's
 // array (a view only when it fits whole and no output overlaps it, which
 // the run would change under the code's reads). Checked at every run, as a
 // binding made again keeps its stamp but may move. Returns whether any
-// symbol moved, so that the grid's planes are laid out again. Called only
-// when some symbol is planned for the host's storage or is there.
+// symbol moved, so that the grid's planes are laid out again.
 bool Execution::place_in_host_storage(const Grid& host_grid) {
     std::vector<float*>& want = wanted_places_;  // kept: no allocation per run
     want.assign(grid_symbols_.size(), nullptr);
@@ -96,7 +98,6 @@ bool Execution::place_in_host_storage(const Grid& host_grid) {
     }
     bool moved = want != placed_;
     placed_.swap(want);
-    in_host_storage_ = std::any_of(placed_.begin(), placed_.end(), [](const float* p) { return p != nullptr; });
     return moved;
 }
 

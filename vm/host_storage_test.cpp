@@ -219,6 +219,7 @@ TEST(HostStorage, AnOutputOfTheWrongSizeIsRefused) {
     Grid h = Grid::unit_square(2, 2);
     h.bind_output("name", strings.data(), strings.size());
     EXPECT_THROW(str.exec->run(h), UsageError);
+    EXPECT_THROW(str.exec->run(h), UsageError);  // and again: a refused grid is not taken as planned
 }
 
 }  // namespace
