@@ -159,12 +159,17 @@ std::vector<FunctionDecl*> Sema::lookup_functions(const std::string& name) {
 std::string Sema::suggestion(const std::string& name) {
     std::string best;
     if (name.size() <= 2) return best;  // every short name is close to some other
-    size_t best_d = std::max<size_t>(1, std::min<size_t>(3, (name.size() + 1) / 3));
+    // Up to two edits, three for long names: a third of a short name is a
+    // different word ("indirect" is not a typo of "incident", nor "rayserver"
+    // of "raylevel"), and suggesting it misleads more than it helps.
+    size_t best_d = std::max<size_t>(1, std::min<size_t>(name.size() >= 12 ? 3 : 2, (name.size() + 1) / 3));
     auto consider = [&](std::string_view candidate) {
         if (candidate == name) return;
         size_t d = edit_distance(name, candidate);
-        // A candidate that the name merely extends ("nondiffuse" for "nondiff") counts as close.
-        if (candidate.size() >= 4 && name.rfind(candidate, 0) == 0) d = std::min(d, size_t(2));
+        // A candidate that the name extends by a few letters ("nondiff" for
+        // "nondiffuse") counts as close; "bake" for "bake3d_brdf" does not.
+        if (candidate.size() >= 4 && name.size() <= candidate.size() + 3 && name.rfind(candidate, 0) == 0)
+            d = std::min(d, size_t(2));
         if (d <= best_d && (best.empty() || d < best_d)) {
             best = std::string(candidate);
             best_d = d;

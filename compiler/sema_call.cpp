@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <limits>
+#include <utility>
 
 namespace sheen {
 
@@ -84,15 +85,21 @@ TypeDesc Sema::call_expr(Expr& e, TypeDesc expected) {
     std::vector<FunctionDecl*> user = lookup_functions(e.text);
     if (user.empty()) rename_foreign_function(e);
     const Builtin* builtin = builtins_.find(e.text);
-    if (builtin && dialect_.strict && (builtin->signatures.at(0).flags & kDialectOnly)) builtin = nullptr;
+    const Builtin* hidden_by_strict = nullptr;
+    if (builtin && dialect_.strict && (builtin->signatures.at(0).flags & kDialectOnly))
+        hidden_by_strict = std::exchange(builtin, nullptr);
     if (!user.empty() && !channel) {
         TypeDesc t = call_user(e, user, expected);
         if (e.function || !builtin) return t;
     }
     if (builtin) return call_builtin(e, *builtin, expected);
     if (user.empty()) {
-        std::string hint = suggestion(e.text);
-        if (!hint.empty()) diags_.error(e.loc, fmt::format("unknown function '{}'; did you mean '{}'?", e.text, hint));
+        std::string hint = hidden_by_strict ? std::string() : suggestion(e.text);
+        if (hidden_by_strict)
+            diags_.error(e.loc, fmt::format("unknown function '{}' in RI 3.2: it is a function of later RenderMan "
+                                            "versions, BMRT or Pixie, which -std=ri32 does not declare",
+                                            e.text));
+        else if (!hint.empty()) diags_.error(e.loc, fmt::format("unknown function '{}'; did you mean '{}'?", e.text, hint));
         else if (builtins_.plugin_search().empty()) diags_.error(e.loc, fmt::format("unknown function '{}'", e.text));
         else
             diags_.error(e.loc, fmt::format("unknown function '{}': no built-in, and no plugin shadeop on the search "
