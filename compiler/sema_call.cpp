@@ -96,8 +96,9 @@ TypeDesc Sema::call_expr(Expr& e, TypeDesc expected) {
     if (user.empty()) {
         std::string hint = hidden_by_strict ? std::string() : suggestion(e.text);
         if (hidden_by_strict)
-            diags_.error(e.loc, fmt::format("unknown function '{}' in RI 3.2: it is a function of later RenderMan "
-                                            "versions, BMRT or Pixie, which -std=ri32 does not declare",
+            diags_.error(e.loc, fmt::format("unknown function '{}' in RI 3.2: it is one of the functions of later "
+                                            "renderers that the production dialect declares (docs/dialect.md, "
+                                            "class 1), and -std=ri32 does not",
                                             e.text));
         else if (!hint.empty()) diags_.error(e.loc, fmt::format("unknown function '{}'; did you mean '{}'?", e.text, hint));
         else if (builtins_.plugin_search().empty()) diags_.error(e.loc, fmt::format("unknown function '{}'", e.text));

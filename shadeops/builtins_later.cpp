@@ -52,6 +52,23 @@ const Row kRows[] = {
     // ("blur", "filter", "fill", ...).
     {"float ptexture(string filename, float channel, float faceindex, params...)", kMapLookup | kNeedsDerivatives},
     {"color ptexture(string filename, float channel, float faceindex, params...)", kMapLookup | kNeedsDerivatives},
+    // The experimental point-based global illumination of a research fork
+    // of Aqsis (karstenda/aqsis, libs/slcomp/parse/funcdef.cpp), whose
+    // examples call it: the light arriving at P from the diffuse and
+    // non-diffuse point clouds ("diffuse_ptc", "nondiffuse_ptc",
+    // "maxsolidangle", "microbufres", "phong", ...), and the bakes that
+    // write those clouds. Each signature is one of the fork's tables, which
+    // changed as it grew.
+    {"color indirect(point P, normal N, vector I, float samples, params...)", kMapLookup | kAlwaysVarying},
+    {"color indirect(string diffusecloud, string nondiffusecloud, point P, normal N, vector I, params...)",
+     kMapLookup | kAlwaysVarying},
+    {"color bake3d_brdf(string filename, string displaychannels, point P, normal N, params...)",
+     kMapLookup | kAlwaysVarying},
+    {"color bake3d_brdf(string filename, point P, normal N, vector I, params...)", kMapLookup | kAlwaysVarying},
+    {"color bake3d_diffuse(string filename, point P, normal N, color C, float area, params...)",
+     kMapLookup | kAlwaysVarying},
+    {"color bake3d_nondiffuse(string filename, point P, normal N, color C, float area, params...)",
+     kMapLookup | kAlwaysVarying},
 };
 
 }  // namespace

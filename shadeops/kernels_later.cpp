@@ -1,6 +1,7 @@
 // The answers of a renderer without photon maps, area shadow maps, bump
-// maps, subsurface point clouds or Ptex maps (builtins_later.cpp): black,
-// nothing in shadow, no displacement, no scattered light, 0;
+// maps, subsurface point clouds, Ptex maps or point-based global
+// illumination (builtins_later.cpp): black, nothing in shadow, no
+// displacement, no scattered light, 0, no indirect light and nothing baked;
 // each call site warns once, so a shader that relies on the feature says so
 // when it runs (docs/dialect.md, class 1).
 #include "kernel_table.h"
@@ -21,9 +22,11 @@ void no_such_map(KernelContext& ctx) {
 }
 
 constexpr char kPhotons[] = "no photon maps", kAreaShadows[] = "no area shadow maps", kBumps[] = "no bump maps",
-               kScattering[] = "no subsurface scattering", kPtex[] = "no Ptex maps";
+               kScattering[] = "no subsurface scattering", kPtex[] = "no Ptex maps",
+               kPointBased[] = "no point-based global illumination (a research fork of Aqsis's)";
 constexpr char kPhotonmap[] = "photonmap", kCaustic[] = "caustic", kAreashadow[] = "areashadow", kBump[] = "bump",
-               kSubsurface[] = "subsurface", kPtexture[] = "ptexture";
+               kSubsurface[] = "subsurface", kPtexture[] = "ptexture", kIndirect[] = "indirect",
+               kBakeBrdf[] = "bake3d_brdf", kBakeDiffuse[] = "bake3d_diffuse", kBakeNondiffuse[] = "bake3d_nondiffuse";
 
 }  // namespace
 
@@ -36,6 +39,12 @@ void register_later_kernels(KernelTable& t) {
     t.add("subsurface", "cqq*", no_such_map<kSubsurface, kScattering>);
     t.add("ptexture", "fsff*", no_such_map<kPtexture, kPtex>);
     t.add("ptexture", "csff*", no_such_map<kPtexture, kPtex>);
+    t.add("indirect", "cqqqf*", no_such_map<kIndirect, kPointBased>);
+    t.add("indirect", "cssqqq*", no_such_map<kIndirect, kPointBased>);
+    t.add("bake3d_brdf", "cssqq*", no_such_map<kBakeBrdf, kPointBased>);
+    t.add("bake3d_brdf", "csqqq*", no_such_map<kBakeBrdf, kPointBased>);
+    t.add("bake3d_diffuse", "csqqcf*", no_such_map<kBakeDiffuse, kPointBased>);
+    t.add("bake3d_nondiffuse", "csqqcf*", no_such_map<kBakeNondiffuse, kPointBased>);
 }
 
 }  // namespace sheen

@@ -312,8 +312,10 @@ TEST(StandardRegistry, ExtensionsAreMarked) {
         extensions.insert(b.name);
         for (const BuiltinSignature& s : b.signatures) EXPECT_TRUE(s.flags & kExtension) << s.prototype;
     }
-    EXPECT_EQ(extensions, (std::set<std::string>{"areashadow", "arraylength", "bake", "bake3d", "bump", "capacity",
-                                                 "caustic", "clearlighting", "filterwidth", "indirectdiffuse",
+    EXPECT_EQ(extensions, (std::set<std::string>{"areashadow", "arraylength", "bake", "bake3d", "bake3d_brdf",
+                                                 "bake3d_diffuse", "bake3d_nondiffuse", "bump", "capacity",
+                                                 "caustic", "clearlighting", "filterwidth", "indirect",
+                                                 "indirectdiffuse",
                                                  "isindirectray", "isshadowray", "occlusion", "photonmap", "pop",
                                                  "ptexture", "push", "raydepth", "rayinfo", "raylabel", "raylevel",
                                                  "rayhittest", "reserve", "resize", "subsurface", "texture3d",

@@ -2,11 +2,10 @@ surface unk()
 {
     Ci = frobnicate(1, 2);
     Oi = normalise(N);
-    /* Renderer extensions, not typos: a third of a short name changed is
-       another word, so no "did you mean 'incident'/'raylevel'/'bake'". */
-    Ci += indirect(P, N);
+    /* Plugin shadeops, not typos: a third of a short name changed is
+       another word, so no "did you mean 'raylevel'/'diffuse'". */
     Ci += rayserver(P, I);
-    Ci += bake3d_brdf("pts", "", P, N);
+    Ci += diffuse_wrap(N, 0.5);
     /* Two edits is a typo still. */
     Ci += environmnet("sky.env", I);
 }

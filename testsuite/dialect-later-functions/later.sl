@@ -15,6 +15,13 @@ surface later(string causticmap = "caustics.pmap"; output varying float sum = 0)
     float __faceindex = 3;
     float pt = ptexture("map.ptx", 0, __faceindex, "blur", 0.01);
     color ptc = color ptexture("map.ptx", 0, __faceindex);
-    sum = comp(irr, 0) + comp(c, 1) + sh + xcomp(b) + ycomp(b2) + zcomp(b3) + comp(sss, 2) + pt + comp(ptc, 1);
+    /* A research fork of Aqsis's point-based functions, in each of its
+       tables' forms; its shaders name a variable after the function. */
+    color indirect = indirect(P, Nf, I, 0, "diffuse_ptc", "d.ptc", "maxsolidangle", 0.05);
+    indirect += indirect("d.ptc", "nd.ptc", P, Nf, I, "microbufres", 10);
+    color baked = bake3d_brdf("nd.ptc", "", P, Nf, "phong", 20) + bake3d_brdf("a", P, Nf, I, "diffuse_ptc", "d.ptc");
+    baked += bake3d_diffuse("d.ptc", P, Nf, Cs, area(P)) + bake3d_nondiffuse("nd.ptc", P, Nf, Cs, area(P), "phong", 8);
+    sum = comp(irr, 0) + comp(c, 1) + sh + xcomp(b) + ycomp(b2) + zcomp(b3) + comp(sss, 2) + pt + comp(ptc, 1) + comp(indirect, 0) +
+          comp(baked, 2);
     Ci = irr + c;
 }
