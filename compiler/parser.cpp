@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace sheen {
@@ -306,12 +307,53 @@ private:
             return -1;
         }
         const Token& n = cur();
-        if (!at(Tok::Number)) expected("an array length");
-        advance();
+        double len = 0;
+        std::string text = n.text;
+        bool expression_length = false;
+        if (at(Tok::Number) && ahead(1).kind == Tok::RBracket) {
+            len = advance().number;
+        } else {
+            // `[(1+1+1)]`, `[MAXLIGHTS*2]`: C takes a constant expression
+            // here, and so did the compilers these shaders were written
+            // for; RI 3.2's grammar has a number.
+            bool starts_arithmetic = at(Tok::Number) || at(Tok::LParen) || at(Tok::Minus) || at(Tok::Plus) ||
+                                     at(Tok::Identifier);
+            if (dialect_.strict || !starts_arithmetic) expected("an array length");
+            ExprPtr e = expression();
+            std::optional<double> value = constant_number(*e);
+            if (!value) fail("an array length must be a number, or arithmetic on numbers", n.loc);
+            len = *value;
+            text = fmt::format("{}", len);
+            expression_length = true;
+        }
         expect(Tok::RBracket);
-        double len = std::floor(n.number);
-        if (!(len >= 1) || len > 1e6) fail(fmt::format("array length must be a positive number, not {}", n.text), n.loc);
+        len = std::floor(len);
+        if (!(len >= 1) || len > 1e6) fail(fmt::format("array length must be a positive number, not {}", text), n.loc);
+        if (expression_length)
+            diags_.warning(n.loc, "an array length given as arithmetic on numbers: RI 3.2 wants a number "
+                                  "(-std=ri32 rejects this)");
         return int(len);
+    }
+
+    // The value of arithmetic on number literals (+ - * / and signs), or
+    // nothing when `e` is anything else.
+    static std::optional<double> constant_number(const Expr& e) {
+        if (e.kind == ExprKind::Number) return e.number;
+        if (e.kind == ExprKind::Unary && (e.op == '-' || e.op == '+')) {
+            std::optional<double> a = constant_number(*e.args[0]);
+            if (a && e.op == '-') *a = -*a;
+            return a;
+        }
+        if (e.kind != ExprKind::Binary) return std::nullopt;
+        std::optional<double> a = constant_number(*e.args[0]), b = constant_number(*e.args[1]);
+        if (!a || !b) return std::nullopt;
+        switch (e.binop) {
+        case BinOp::Add: return *a + *b;
+        case BinOp::Sub: return *a - *b;
+        case BinOp::Mul: return *a * *b;
+        case BinOp::Div: return *b != 0 ? std::optional<double>(*a / *b) : std::nullopt;
+        default: return std::nullopt;
+        }
     }
 
     ExprPtr brace_list() {
