@@ -226,8 +226,17 @@ void Sema::require_assignable(TypeDesc to, Expr& from, const std::string& what) 
             diags_.error(from.loc, fmt::format("a comparison cannot be used as a {}", to.name()));
         return;
     }
-    if (!assignable(to, from.type))
-        diags_.error(from.loc, fmt::format("cannot assign a {} to {}, which is a {}", from.type.name(), what, to.name()));
+    if (assignable(to, from.type)) return;
+    // `Ci = vector noise(P)`, `point p = Cs`: Aqsis converts any triple to
+    // any other (its cast table, libs/slcomp/parse/parsenode.cpp), and its
+    // tests do this; the three components are copied as they are.
+    if (dialect_.lenient() && to.is_triple() && from.type.is_triple() && !to.is_array() && !from.type.is_array()) {
+        diags_.warning(from.loc, fmt::format("a {} assigned to {}, which is a {}: its three components are copied, as "
+                                             "Aqsis does; RI 3.2 keeps colors and points apart (-std=ri32 rejects this)",
+                                             from.type.name(), what, to.name()));
+        return;
+    }
+    diags_.error(from.loc, fmt::format("cannot assign a {} to {}, which is a {}", from.type.name(), what, to.name()));
 }
 
 // Storing a value of storage `st` into `target`: a varying value cannot go
