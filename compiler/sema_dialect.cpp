@@ -102,6 +102,50 @@ void Sema::rename_foreign_function(Expr& call) {
     call.text = "transform";
 }
 
+// BMRT's ray server for PRMan (Advanced RenderMan's rayserver.h, which
+// K-3D, RIBMosaic and the book's shaders include): the header turns
+// trace(P, R), visibility(P1, P2), rayhittest(P, R, Ph, Nh) and BMRT's
+// fulltrace(P, R, ...) into calls of rayserver() with P and R in "world"
+// space, for a DSO that asked BMRT. Sheen traces itself, so each form is
+// compiled as the built-in it stands for, of P and R brought back from
+// "world" space; the hits come back in the shader's space, as BMRT's own
+// functions give them. The header's areashadow form stays an unknown call.
+void Sema::rayserver_as_builtin(Expr& call) {
+    if (dialect_.strict || call.text != "rayserver") return;
+    const char* builtin = nullptr;
+    size_t n = call.args.size();
+    if (n < 2 || call.args[0]->type != TypeDesc(BaseType::Point)) return;
+    TypeDesc second = call.args[1]->type;
+    if (n == 2 && second == TypeDesc(BaseType::Point)) builtin = "visibility";
+    else if (second != TypeDesc(BaseType::Vector)) return;
+    else if (n == 2) builtin = "trace";
+    else if (n == 4) builtin = "rayhittest";
+    else if (n == 8) builtin = "fulltrace";
+    else return;
+    warn_dialect_once(call.text, call.loc,
+                      fmt::format("'rayserver' is the ray server DSO of Advanced RenderMan's rayserver.h: compiled as "
+                                  "the built-in {}() it stands for, from \"world\" space",
+                                  builtin));
+    for (size_t k = 0; k < 2; ++k) bring_from_world(call.args[k]);
+    call.text = builtin;
+}
+
+// arg, a typed point or vector in "world" space: transform("world",
+// "current", arg) or vtransform(...), typed.
+void Sema::bring_from_world(ExprPtr& arg) {
+    auto call = std::make_unique<Expr>(ExprKind::Call, arg->loc);
+    call->text = arg->type == TypeDesc(BaseType::Point) ? "transform" : "vtransform";
+    for (const char* space : {"world", "current"}) {
+        auto name = std::make_unique<Expr>(ExprKind::String, arg->loc);
+        name->text = space;
+        expr(*name);
+        call->args.push_back(std::move(name));
+    }
+    call->args.push_back(std::move(arg));
+    call->type = call_builtin(*call, *builtins_.find(call->text), TypeDesc());
+    arg = std::move(call);
+}
+
 // PRMan 13's and 3Delight's option list after illuminance's own arguments
 // ("name", value pairs; docs/dialect.md, class 1), taken out of the
 // arguments so that the statement has RI 3.2's form afterwards:

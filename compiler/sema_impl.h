@@ -91,6 +91,8 @@ private:
     // assign_expr is typing, else 0: '=' writes the variable without reading it.
     char assigning_op_ = 0;
     void rename_foreign_function(Expr& call);
+    void rayserver_as_builtin(Expr& call);
+    void bring_from_world(ExprPtr& arg);
 
     // sema_expr.cpp
     TypeDesc expr(Expr& e, TypeDesc expected = TypeDesc());

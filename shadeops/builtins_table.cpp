@@ -390,6 +390,12 @@ constexpr Row kRows[] = {
     // seed-shaders/occlusion.sl). One deterministic ray, so not always varying.
     {"float rayhittest(point P, vector dir, output point Ph, output normal Nh, params...)",
      kTracesRays | kExtension},
+    // BMRT: trace and rayhittest in one: what the ray sees, the distance to
+    // its hit (a huge value on a miss), the hit and its normal, and on a miss
+    // the ray itself (for an environment lookup); 1 on a hit, 0 on a miss.
+    {"float fulltrace(point P, vector R, output color hitcolor, output float hitdist, output point Phit, "
+     "output vector Nhit, output point Pmiss, output vector Rmiss)",
+     kRays | kExtension | kDialectOnly},
     // 1 when nothing lies between the two points (PRMan's and 3Delight's visibility()).
     {"float visibility(point P1, point P2, params...)", kRays | kExtension},
     {"float raylevel()", kRayState | kExtension},

@@ -172,6 +172,51 @@ void rayhittest(KernelContext& ctx) {
     }
 }
 
+// float fulltrace(point P, vector R, output color hitcolor, output float hitdist,
+// output point Phit, output vector Nhit, output point Pmiss, output vector Rmiss):
+// BMRT's trace and rayhittest in one ray. A hit writes what the ray sees, the
+// distance, the hit and its normal; a miss writes black, the miss distance, and
+// the ray itself as Pmiss and Rmiss. The result is 1 on a hit, 0 on a miss.
+void fulltrace(KernelContext& ctx) {
+    const Arg &r = ctx.arg(0), &P = ctx.arg(1), &R = ctx.arg(2), &C = ctx.arg(3), &dist = ctx.arg(4);
+    const Arg &Ph = ctx.arg(5), &Nh = ctx.arg(6), &Pm = ctx.arg(7), &Rm = ctx.arg(8);
+    RayHost* h = ray_host(ctx);
+    RayBatch rays = batch_of(ctx, r, P, R);
+    std::vector<RayOutput> outputs(1);
+    outputs[0].name = "Ci";
+    outputs[0].type = TypeDesc(BaseType::Color);
+    outputs[0].comps = 3;
+    RayHits hits;
+    if (h) {
+        h->shade(rays, RayOptions{}, RayType::Specular, outputs, hits);
+    } else {
+        hits.resize(rays.count);
+        std::fill(hits.distance.begin(), hits.distance.end(), kRayMiss);
+        outputs[0].values.assign(size_t(3 * rays.count), 0.f);
+    }
+    // An output of another storage than the result is written where the
+    // result is (a uniform output of a uniform call; a varying one per point).
+    auto put = [&](const Arg& out, int i, int c, float v) {
+        if (out.varying || !r.varying) out.at(c, i) = v;
+    };
+    for (int k = 0; k < rays.count; ++k) {
+        int i = rays.point[size_t(k)];
+        bool hit = hits.hit(k);
+        r.at(0, i) = hit ? 1.f : 0.f;
+        put(dist, i, 0, hits.distance[size_t(k)]);
+        for (int c = 0; c < 3; ++c) {
+            put(C, i, c, outputs[0].values[size_t(c * rays.count + k)]);
+            if (hit) {
+                put(Ph, i, c, hits.P[size_t(c)][size_t(k)]);
+                put(Nh, i, c, hits.N[size_t(c)][size_t(k)]);
+            } else {
+                put(Pm, i, c, P.at(c, i));
+                put(Rm, i, c, R.at(c, i));
+            }
+        }
+    }
+}
+
 // float visibility(point P1, point P2, params...): 1 when nothing lies between them.
 void visibility(KernelContext& ctx) {
     const Arg& r = ctx.arg(0);
@@ -375,6 +420,7 @@ void register_ray_kernels(KernelTable& t) {
     t.add("trace", "cqq*", trace_color);
     t.add("trace", "fqq*", trace_distance);
     t.add("rayhittest", "fqqqq*", rayhittest);
+    t.add("fulltrace", "fqqcfqqqq", fulltrace);
     t.add("visibility", "fqq*", visibility);
     t.add("occlusion", "fqqf*", occlusion);
     t.add("indirectdiffuse", "cqqf*", indirectdiffuse);

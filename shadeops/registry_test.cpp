@@ -314,7 +314,7 @@ TEST(StandardRegistry, ExtensionsAreMarked) {
     }
     EXPECT_EQ(extensions, (std::set<std::string>{"areashadow", "arraylength", "bake", "bake3d", "bake3d_brdf",
                                                  "bake3d_diffuse", "bake3d_nondiffuse", "bump", "capacity",
-                                                 "caustic", "clearlighting", "filterwidth", "indirect",
+                                                 "caustic", "clearlighting", "filterwidth", "fulltrace", "indirect",
                                                  "indirectdiffuse",
                                                  "isindirectray", "isshadowray", "occlusion", "photonmap", "pop",
                                                  "ptexture", "push", "raydepth", "rayinfo", "raylabel", "raylevel",
