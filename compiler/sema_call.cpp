@@ -83,7 +83,10 @@ TypeDesc Sema::call_expr(Expr& e, TypeDesc expected) {
     if (dialect_.lenient() && e.text == "shadow") drop_soft_shadow_source(e);
 
     std::vector<FunctionDecl*> user = lookup_functions(e.text);
-    if (user.empty()) rename_foreign_function(e), rayserver_as_builtin(e);
+    if (user.empty()) {
+        rename_foreign_function(e);
+        rayserver_as_builtin(e);
+    }
     const Builtin* builtin = builtins_.find(e.text);
     const Builtin* hidden_by_strict = nullptr;
     if (builtin && dialect_.strict && (builtin->signatures.at(0).flags & kDialectOnly))

@@ -109,9 +109,10 @@ void Sema::rename_foreign_function(Expr& call) {
 // space, for a DSO that asked BMRT. Sheen traces itself, so each form is
 // compiled as the built-in it stands for, of P and R brought back from
 // "world" space; the hits come back in the shader's space, as BMRT's own
-// functions give them. The header's areashadow form stays an unknown call.
+// functions give them. The header's areashadow form stays an unknown call,
+// and a plugin that exports rayserver() is called as itself.
 void Sema::rayserver_as_builtin(Expr& call) {
-    if (dialect_.strict || call.text != "rayserver") return;
+    if (dialect_.strict || call.text != "rayserver" || builtins_.find(call.text)) return;
     const char* builtin = nullptr;
     size_t n = call.args.size();
     if (n < 2 || call.args[0]->type != TypeDesc(BaseType::Point)) return;
