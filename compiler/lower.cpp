@@ -1,6 +1,7 @@
 #include "lower.h"
 
 #include "bind_args.h"
+#include "code_edit.h"
 #include "const_eval.h"
 #include "globals.h"
 #include "needs.h"
@@ -61,6 +62,25 @@ private:
     std::unordered_map<int, int> file_index_;
     int temps_ = 0;
     std::vector<int> promoted_;  // locals whose storage infer_storage() decides
+    // Where each local's declaration is (the index of the next instruction),
+    // and each value stored into a uniform local: the symbols made while
+    // computing it and the store. infer_storage() lets a value stored in the
+    // construct its local is declared in be uniform under varying control.
+    std::unordered_map<int, int> declared_at_;
+    struct UniformStore {
+        int target, first_symbol, end_symbol, pc;
+    };
+    std::vector<UniformStore> uniform_stores_;
+    // Lowers a value into `target` with `lower`, noting the store when the
+    // target is a uniform local.
+    template <class Lower>
+    void store_into(int target, Lower lower) {
+        const Symbol& t = obj_.symbols[size_t(target)];
+        bool noted = t.kind == SymbolKind::Local && t.storage == Storage::Uniform && !t.type.is_array();
+        int first = int(obj_.symbols.size());
+        lower();
+        if (noted) uniform_stores_.push_back({target, first, int(obj_.symbols.size()), here() - 1});
+    }
 
     // ---- symbols -------------------------------------------------------------
 
@@ -246,11 +266,12 @@ private:
         // and infer_storage() makes varying the copies that need it.
         int id = new_variable(v, SymbolKind::Local, v.promoted ? Storage::Uniform : v.storage);
         if (v.promoted) promoted_.push_back(id);
+        declared_at_[id] = here();
         // A resizable array is empty, or as long as its {...} list, each
         // time its declaration runs (a declaration in a loop starts afresh).
         if (v.type.is_resizable())
             emit("resize", {id, const_float(v.init && v.init_is_list ? float(v.init->args.size()) : 0.f)}, 1u);
-        if (v.init) init_variable(v, id);
+        if (v.init) store_into(id, [&] { init_variable(v, id); });
     }
 
     // ---- statements -------------------------------------------------------------
@@ -391,6 +412,16 @@ private:
     }
 
     int assignment(const Expr& e) {
+        const Expr& lhs = *e.args[0];
+        const VarDecl* v = lhs.kind == ExprKind::Name ? lhs.var : nullptr;
+        if (v && v->extern_target) v = v->extern_target;
+        if (!v || v->kind == VarKind::Global) return assign_value(e);
+        int result = kNone;
+        store_into(variable(v), [&] { result = assign_value(e); });
+        return result;
+    }
+
+    int assign_value(const Expr& e) {
         const Expr& lhs = *e.args[0];
         int value;
         if (e.op == '=') {
@@ -574,6 +605,7 @@ private:
     // ---- storage ------------------------------------------------------------------
 
     void infer_storage();
+    std::vector<int> temporaries_homes() const;
     bool check_uniform_stores();
     std::string enclosing_call(size_t pc) const;
 };
@@ -581,8 +613,42 @@ private:
 void Lowering::infer_storage() {
     std::vector<uint8_t> inferred = temporaries(obj_);
     for (int id : promoted_) inferred[size_t(id)] = 1;
-    propagate_varying(obj_, inferred);
-    while (check_uniform_stores()) propagate_varying(obj_, inferred);
+    std::vector<int> home = temporaries_homes();
+    propagate_varying(obj_, inferred, home);
+    while (check_uniform_stores()) propagate_varying(obj_, inferred, home);
+}
+
+// `uniform float r2 = rad * rad;` in a function called under a varying
+// condition, or in the body of a varying `if`: the product is the same at
+// every point the construct runs for, and r2 lives only there, so its
+// temporaries need not be varying for the control around the construct
+// (only for that inside it, such as an inlined function's own varying
+// returns). A local declared outside the construct keeps the older value
+// at the points that skip it, and is not helped (check_uniform_stores).
+static bool writes_symbol(const Instruction& ins, int sym) {
+    for (size_t i = 0; i < ins.args.size(); ++i)
+        if (ins.writes(i) && ins.args[i] == sym) return true;
+    return false;
+}
+
+std::vector<int> Lowering::temporaries_homes() const {
+    std::vector<int> home(obj_.symbols.size(), kNoHome);
+    // The innermost construct around instruction pc (kWholeCode for none).
+    auto construct_of = [&](int pc) {
+        int inner = kWholeCode;
+        for (int j = 0; j < pc && j < here(); ++j)
+            if (obj_.code[size_t(j)].op.control() && construct_end(obj_.code[size_t(j)]) > pc) inner = j;
+        return inner;
+    };
+    for (const UniformStore& s : uniform_stores_) {
+        auto declared = declared_at_.find(s.target);
+        if (declared == declared_at_.end() || s.pc < 0 || !writes_symbol(obj_.code[size_t(s.pc)], s.target)) continue;
+        int construct = construct_of(s.pc);
+        if (construct_of(declared->second) != construct) continue;
+        for (int t = s.first_symbol; t < s.end_symbol; ++t)
+            if (obj_.symbols[size_t(t)].kind == SymbolKind::Temp) home[size_t(t)] = construct;
+    }
+    return home;
 }
 
 // The checker rejects varying values stored into uniform variables in the

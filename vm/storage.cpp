@@ -10,7 +10,8 @@ namespace {
 
 class VaryingPropagation {
 public:
-    VaryingPropagation(ShaderObject& obj, const std::vector<uint8_t>& inferred) : obj_(obj), inferred_(inferred) {}
+    VaryingPropagation(ShaderObject& obj, const std::vector<uint8_t>& inferred, const std::vector<int>* home)
+        : obj_(obj), inferred_(inferred), home_(home) {}
 
     void run() {
         while (mark(0, obj_.code.size(), false)) {
@@ -20,6 +21,22 @@ public:
 private:
     ShaderObject& obj_;
     const std::vector<uint8_t>& inferred_;
+    const std::vector<int>* home_;  // nullptr: no symbol has a home
+    // The constructs around the instruction being marked, outermost first:
+    // where each begins, and whether it makes its body's control varying.
+    std::vector<std::pair<int, bool>> constructs_;
+
+    // Whether the control around an instruction is varying for `sym`.
+    bool varying_control_for(int sym, bool varying_control) const {
+        int home = home_ ? (*home_)[size_t(sym)] : kNoHome;
+        if (home == kNoHome || home == kWholeCode) return varying_control;
+        size_t k = 0;
+        while (k < constructs_.size() && constructs_[k].first != home) ++k;
+        if (k == constructs_.size()) return varying_control;
+        bool inside = false;
+        for (++k; k < constructs_.size(); ++k) inside |= constructs_[k].second;
+        return inside;
+    }
 
     bool is_varying(int sym) const { return obj_.symbols[size_t(sym)].storage == Storage::Varying; }
 
@@ -39,21 +56,27 @@ private:
         bool changed = false;
         for (size_t pc = begin; pc < end;) {
             const Instruction& ins = obj_.code[pc];
-            auto sub = [&](size_t b, size_t e, bool v) { changed |= mark(b, e, v); };
+            // A construct's body, whose control is varying when `own` is or
+            // the control around the construct is.
+            auto sub = [&](size_t b, size_t e, bool own) {
+                constructs_.emplace_back(int(pc), own);
+                changed |= mark(b, e, varying_control || own);
+                constructs_.pop_back();
+            };
             if (!ins.op.control()) {
                 changed |= mark_results(ins, varying_control);
                 ++pc;
             } else if (ins.op == "if") {
-                bool v = varying_control || is_varying(ins.args[0]);
+                bool v = is_varying(ins.args[0]);
                 sub(pc + 1, size_t(ins.jump[0]), v);
                 sub(size_t(ins.jump[0]), size_t(ins.jump[1]), v);
                 pc = size_t(ins.jump[1]);
             } else if (ins.op == "loop") {
-                bool v = varying_control || is_varying(ins.args[0]) || exits_early(pc + 1, size_t(ins.jump[3]), "break");
+                bool v = is_varying(ins.args[0]) || exits_early(pc + 1, size_t(ins.jump[3]), "break");
                 sub(pc + 1, size_t(ins.jump[3]), v);
                 pc = size_t(ins.jump[3]);
             } else if (ins.op == "functioncall") {
-                bool v = varying_control || exits_early(pc + 1, size_t(ins.jump[0]), "return");
+                bool v = exits_early(pc + 1, size_t(ins.jump[0]), "return");
                 sub(pc + 1, size_t(ins.jump[0]), v);
                 pc = size_t(ins.jump[0]);
             } else if (ins.op == "illuminance" || ins.op == "illuminate" || ins.op == "solar" || ins.op == "gather") {
@@ -74,13 +97,14 @@ private:
     // An instruction that reads a varying value, or runs under varying
     // control, makes its inferred results varying.
     bool mark_results(const Instruction& ins, bool varying_control) {
-        bool v = varying_control;
+        bool v = false;
         bool uniform_result = ins.op.builtin_flags() & kUniformResult;  // arraylength, capacity
         for (size_t i = 0; i < ins.args.size() && !v && !uniform_result; ++i)
             if ((!ins.writes(i) || reads_written(ins, i)) && is_varying(ins.args[i])) v = true;
         bool changed = false;
-        for (size_t i = 0; i < ins.args.size() && v; ++i) {
+        for (size_t i = 0; i < ins.args.size(); ++i) {
             Symbol& sym = obj_.symbols[size_t(ins.args[i])];
+            if (!v && !varying_control_for(ins.args[i], varying_control)) continue;
             if (ins.writes(i) && inferred_[size_t(ins.args[i])] && sym.storage == Storage::Uniform) {
                 sym.storage = Storage::Varying;
                 changed = true;
@@ -93,7 +117,11 @@ private:
 }  // namespace
 
 void propagate_varying(ShaderObject& obj, const std::vector<uint8_t>& inferred) {
-    VaryingPropagation(obj, inferred).run();
+    VaryingPropagation(obj, inferred, nullptr).run();
+}
+
+void propagate_varying(ShaderObject& obj, const std::vector<uint8_t>& inferred, const std::vector<int>& home) {
+    VaryingPropagation(obj, inferred, &home).run();
 }
 
 std::vector<uint8_t> temporaries(const ShaderObject& obj) {
