@@ -618,6 +618,12 @@ void Lowering::infer_storage() {
     while (check_uniform_stores()) propagate_varying(obj_, inferred, home);
 }
 
+static bool writes_symbol(const Instruction& ins, int sym) {
+    for (size_t i = 0; i < ins.args.size(); ++i)
+        if (ins.writes(i) && ins.args[i] == sym) return true;
+    return false;
+}
+
 // `uniform float r2 = rad * rad;` in a function called under a varying
 // condition, or in the body of a varying `if`: the product is the same at
 // every point the construct runs for, and r2 lives only there, so its
@@ -625,12 +631,6 @@ void Lowering::infer_storage() {
 // (only for that inside it, such as an inlined function's own varying
 // returns). A local declared outside the construct keeps the older value
 // at the points that skip it, and is not helped (check_uniform_stores).
-static bool writes_symbol(const Instruction& ins, int sym) {
-    for (size_t i = 0; i < ins.args.size(); ++i)
-        if (ins.writes(i) && ins.args[i] == sym) return true;
-    return false;
-}
-
 std::vector<int> Lowering::temporaries_homes() const {
     std::vector<int> home(obj_.symbols.size(), kNoHome);
     // The innermost construct around instruction pc (kWholeCode for none).
