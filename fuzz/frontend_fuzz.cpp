@@ -12,6 +12,7 @@
 #include "lights.h"
 #include "roundtrip.h"
 #include "shader.h"
+#include "texture_services.h"
 
 #include <cmath>
 #include <cstddef>
@@ -30,15 +31,55 @@ namespace {
 
 using namespace sheen;
 
+// The texture system's lookups, without its bakes: a fuzzed shader's
+// bake() and bake3d() would write files of any name where the fuzzer runs.
+// The base class answers them as a host that writes no bake files.
+class LookupsOnly final : public TextureServices {
+public:
+    explicit LookupsOnly(TextureServices& t) : t_(t) {}
+    bool texture(const std::string& f, const TextureOptions& o, const LookupPoints& p, const LookupResult& r,
+                 std::string& problem) override {
+        return t_.texture(f, o, p, r, problem);
+    }
+    bool environment(const std::string& f, const TextureOptions& o, const LookupPoints& p, const LookupResult& r,
+                     std::string& problem) override {
+        return t_.environment(f, o, p, r, problem);
+    }
+    bool shadow(const std::string& f, const TextureOptions& o, const LookupPoints& p, const LookupResult& r,
+                std::string& problem) override {
+        return t_.shadow(f, o, p, r, problem);
+    }
+    bool texture_info(const std::string& f, const std::string& name, TextureInfoValue& value) override {
+        return t_.texture_info(f, name, value);
+    }
+    void set_memory_kb(double kb) override { t_.set_memory_kb(kb); }
+    std::string statistics() override { return t_.statistics(); }
+    bool texture3d(const std::string& f, const CloudLookup& lookup, const std::vector<CloudChannel>& channels,
+                   float* const* out, float* found, std::string& problem) override {
+        return t_.texture3d(f, lookup, channels, out, found, problem);
+    }
+
+private:
+    TextureServices& t_;
+};
+
 // Keeps what shaders print, which -O0 and -O2 must print alike (how often
-// too: printf follows the declared storage at every level), and swallows
-// what they report.
+// too: printf follows the declared storage at every level), swallows what
+// they report, and writes no files.
 class SilentHost : public DefaultHost {
 public:
     void print(const std::string& text) override { printed += text; }
     void error(const RuntimeError&) override {}
     void warning(const RuntimeError&) override {}
+    TextureServices* textures() override {
+        if (!lookups_)
+            if (TextureServices* t = DefaultHost::textures()) lookups_.emplace(*t);
+        return lookups_ ? &*lookups_ : nullptr;
+    }
     std::string printed;
+
+private:
+    std::optional<LookupsOnly> lookups_;
 };
 
 struct Shaded {
