@@ -633,9 +633,9 @@ static bool writes_symbol(const Instruction& ins, int sym) {
 // at the points that skip it, and is not helped (check_uniform_stores).
 std::vector<int> Lowering::temporaries_homes() const {
     std::vector<int> home(obj_.symbols.size(), kNoHome);
-    // The innermost construct around instruction pc (kWholeCode for none).
+    // The innermost construct around instruction pc (kNoHome for none).
     auto construct_of = [&](int pc) {
-        int inner = kWholeCode;
+        int inner = kNoHome;
         for (int j = 0; j < pc && j < here(); ++j)
             if (obj_.code[size_t(j)].op.control() && construct_end(obj_.code[size_t(j)]) > pc) inner = j;
         return inner;
@@ -644,7 +644,7 @@ std::vector<int> Lowering::temporaries_homes() const {
         auto declared = declared_at_.find(s.target);
         if (declared == declared_at_.end() || s.pc < 0 || !writes_symbol(obj_.code[size_t(s.pc)], s.target)) continue;
         int construct = construct_of(s.pc);
-        if (construct_of(declared->second) != construct) continue;
+        if (construct == kNoHome || construct_of(declared->second) != construct) continue;
         for (int t = s.first_symbol; t < s.end_symbol; ++t)
             if (obj_.symbols[size_t(t)].kind == SymbolKind::Temp) home[size_t(t)] = construct;
     }

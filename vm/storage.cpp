@@ -10,7 +10,7 @@ namespace {
 
 class VaryingPropagation {
 public:
-    VaryingPropagation(ShaderObject& obj, const std::vector<uint8_t>& inferred, const std::vector<int>* home)
+    VaryingPropagation(ShaderObject& obj, const std::vector<uint8_t>& inferred, const std::vector<int>& home)
         : obj_(obj), inferred_(inferred), home_(home) {}
 
     void run() {
@@ -21,15 +21,15 @@ public:
 private:
     ShaderObject& obj_;
     const std::vector<uint8_t>& inferred_;
-    const std::vector<int>* home_;  // nullptr: no symbol has a home
+    const std::vector<int>& home_;  // empty: no symbol has one
     // The constructs around the instruction being marked, outermost first:
     // where each begins, and whether it makes its body's control varying.
     std::vector<std::pair<int, bool>> constructs_;
 
     // Whether the control around an instruction is varying for `sym`.
     bool varying_control_for(int sym, bool varying_control) const {
-        int home = home_ ? (*home_)[size_t(sym)] : kNoHome;
-        if (home == kNoHome || home == kWholeCode) return varying_control;
+        int home = home_.empty() ? kNoHome : home_[size_t(sym)];
+        if (home == kNoHome) return varying_control;
         size_t k = 0;
         while (k < constructs_.size() && constructs_[k].first != home) ++k;
         if (k == constructs_.size()) return varying_control;
@@ -97,15 +97,15 @@ private:
     // An instruction that reads a varying value, or runs under varying
     // control, makes its inferred results varying.
     bool mark_results(const Instruction& ins, bool varying_control) {
-        bool v = false;
+        bool varying_input = false;
         bool uniform_result = ins.op.builtin_flags() & kUniformResult;  // arraylength, capacity
-        for (size_t i = 0; i < ins.args.size() && !v && !uniform_result; ++i)
-            if ((!ins.writes(i) || reads_written(ins, i)) && is_varying(ins.args[i])) v = true;
+        for (size_t i = 0; i < ins.args.size() && !varying_input && !uniform_result; ++i)
+            if ((!ins.writes(i) || reads_written(ins, i)) && is_varying(ins.args[i])) varying_input = true;
         bool changed = false;
         for (size_t i = 0; i < ins.args.size(); ++i) {
             Symbol& sym = obj_.symbols[size_t(ins.args[i])];
-            if (!v && !varying_control_for(ins.args[i], varying_control)) continue;
-            if (ins.writes(i) && inferred_[size_t(ins.args[i])] && sym.storage == Storage::Uniform) {
+            if (!ins.writes(i) || !inferred_[size_t(ins.args[i])] || sym.storage != Storage::Uniform) continue;
+            if (varying_input || varying_control_for(ins.args[i], varying_control)) {
                 sym.storage = Storage::Varying;
                 changed = true;
             }
@@ -116,12 +116,8 @@ private:
 
 }  // namespace
 
-void propagate_varying(ShaderObject& obj, const std::vector<uint8_t>& inferred) {
-    VaryingPropagation(obj, inferred, nullptr).run();
-}
-
 void propagate_varying(ShaderObject& obj, const std::vector<uint8_t>& inferred, const std::vector<int>& home) {
-    VaryingPropagation(obj, inferred, &home).run();
+    VaryingPropagation(obj, inferred, home).run();
 }
 
 std::vector<uint8_t> temporaries(const ShaderObject& obj) {
