@@ -124,6 +124,22 @@ RayBatch batch_of(const KernelContext& ctx, const Arg& r, const Arg& org, const 
     return b;
 }
 
+// What trace() asks of the hit point's shader: the colour it leaves in Ci.
+std::vector<RayOutput> seen_colour() {
+    std::vector<RayOutput> outputs(1);
+    outputs[0].name = "Ci";
+    outputs[0].type = TypeDesc(BaseType::Color);
+    outputs[0].comps = 3;
+    return outputs;
+}
+
+// An output argument of a ray query at point i: written where the result
+// is, unless it is uniform and the result varying (the point's answer
+// cannot be the grid's).
+void put(const Arg& out, const Arg& result, int i, int c, float value) {
+    if (out.varying || !result.varying) out.at(c, i) = value;
+}
+
 // color trace(point P, vector R, params...): the colour the reflected ray sees.
 void trace_color(KernelContext& ctx) {
     const Arg& r = ctx.arg(0);
@@ -131,10 +147,7 @@ void trace_color(KernelContext& ctx) {
     if (!h) return fill(ctx, r, 0.f);
     RayOptions o = ray_options(ctx, 3);
     RayBatch rays = batch_of(ctx, r, ctx.arg(1), ctx.arg(2));
-    std::vector<RayOutput> outputs(1);
-    outputs[0].name = "Ci";
-    outputs[0].type = TypeDesc(BaseType::Color);
-    outputs[0].comps = 3;
+    std::vector<RayOutput> outputs = seen_colour();
     RayHits hits;
     h->shade(rays, o, RayType::Specular, outputs, hits);
     for (int k = 0; k < rays.count; ++k)
@@ -166,8 +179,8 @@ void rayhittest(KernelContext& ctx) {
         r.at(0, i) = hits.distance[size_t(k)];
         if (!hits.hit(k)) continue;
         for (int c = 0; c < 3; ++c) {
-            if (Ph.varying || !r.varying) Ph.at(c, i) = hits.P[size_t(c)][size_t(k)];
-            if (Nh.varying || !r.varying) Nh.at(c, i) = hits.N[size_t(c)][size_t(k)];
+            put(Ph, r, i, c, hits.P[size_t(c)][size_t(k)]);
+            put(Nh, r, i, c, hits.N[size_t(c)][size_t(k)]);
         }
     }
 }
@@ -182,10 +195,7 @@ void fulltrace(KernelContext& ctx) {
     const Arg &Ph = ctx.arg(5), &Nh = ctx.arg(6), &Pm = ctx.arg(7), &Rm = ctx.arg(8);
     RayHost* h = ray_host(ctx);
     RayBatch rays = batch_of(ctx, r, P, R);
-    std::vector<RayOutput> outputs(1);
-    outputs[0].name = "Ci";
-    outputs[0].type = TypeDesc(BaseType::Color);
-    outputs[0].comps = 3;
+    std::vector<RayOutput> outputs = seen_colour();
     RayHits hits;
     if (h) {
         h->shade(rays, RayOptions{}, RayType::Specular, outputs, hits);
@@ -194,24 +204,19 @@ void fulltrace(KernelContext& ctx) {
         std::fill(hits.distance.begin(), hits.distance.end(), kRayMiss);
         outputs[0].values.assign(size_t(3 * rays.count), 0.f);
     }
-    // An output of another storage than the result is written where the
-    // result is (a uniform output of a uniform call; a varying one per point).
-    auto put = [&](const Arg& out, int i, int c, float v) {
-        if (out.varying || !r.varying) out.at(c, i) = v;
-    };
     for (int k = 0; k < rays.count; ++k) {
         int i = rays.point[size_t(k)];
         bool hit = hits.hit(k);
         r.at(0, i) = hit ? 1.f : 0.f;
-        put(dist, i, 0, hits.distance[size_t(k)]);
+        put(dist, r, i, 0, hits.distance[size_t(k)]);
         for (int c = 0; c < 3; ++c) {
-            put(C, i, c, outputs[0].values[size_t(c * rays.count + k)]);
+            put(C, r, i, c, outputs[0].values[size_t(c * rays.count + k)]);
             if (hit) {
-                put(Ph, i, c, hits.P[size_t(c)][size_t(k)]);
-                put(Nh, i, c, hits.N[size_t(c)][size_t(k)]);
+                put(Ph, r, i, c, hits.P[size_t(c)][size_t(k)]);
+                put(Nh, r, i, c, hits.N[size_t(c)][size_t(k)]);
             } else {
-                put(Pm, i, c, P.at(c, i));
-                put(Rm, i, c, R.at(c, i));
+                put(Pm, r, i, c, P.at(c, i));
+                put(Rm, r, i, c, R.at(c, i));
             }
         }
     }
@@ -395,10 +400,7 @@ bool traced_environment(KernelContext& ctx) {
     RayBatch axes = batch_of(ctx, r, *P, ctx.arg(2));
     RayBatch rays;
     h->cone_rays(axes, blur, samples, rays);
-    std::vector<RayOutput> ci(1);
-    ci[0].name = "Ci";
-    ci[0].type = TypeDesc(BaseType::Color);
-    ci[0].comps = 3;
+    std::vector<RayOutput> ci = seen_colour();
     RayHits hits;
     h->shade(rays, RayOptions{}, RayType::Specular, ci, hits);
     for (int a = 0; a < axes.count; ++a) {
